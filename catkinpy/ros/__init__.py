@@ -1,0 +1,1 @@
+"""Everything that talks to ROS 2. rclpy is imported lazily, inside functions."""

@@ -1,0 +1,1 @@
+"""The workspace domain: discovery, manifests, ordering, the devel space."""

@@ -1,0 +1,69 @@
+"""Fixtures shared by all tests.
+
+ROS tests get their own ROS_DOMAIN_ID (unique per test and xdist worker),
+localhost-only discovery, a private HOME and ROS_HOME, and a ProcessGroup
+that ends every process they start.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+from collections.abc import Iterator
+from pathlib import Path
+
+import pytest
+
+from catkinpy.ros.process import node_environment
+from tests.support.graph import GraphProbe
+from tests.support.procs import ProcessGroup
+from tests.support.ros_domain import next_domain_id
+
+REPO = Path(__file__).resolve().parent.parent
+CATKINPY = [sys.executable, "-m", "catkinpy"]
+
+
+@pytest.fixture
+def home(tmp_path: Path) -> Path:
+    """A fresh HOME for the test."""
+    path = tmp_path / "home"
+    path.mkdir()
+    return path
+
+
+@pytest.fixture
+def ros_env(home: Path, monkeypatch: pytest.MonkeyPatch) -> dict[str, str]:
+    """Environment for processes of one ROS test: own domain, localhost only.
+    Also applied to this process, so in-process rclpy joins the same domain."""
+    domain = next_domain_id()
+    values = {
+        "ROS_DOMAIN_ID": str(domain),
+        "ROS_AUTOMATIC_DISCOVERY_RANGE": "LOCALHOST",
+        "HOME": str(home),
+        "ROS_HOME": str(home / ".ros"),
+    }
+    for key, value in values.items():
+        monkeypatch.setenv(key, value)
+    for key in ("ROS_PACKAGE_PATH", "CATKINPY_WORKSPACES"):
+        monkeypatch.delenv(key, raising=False)
+    return node_environment(dict(os.environ))
+
+
+@pytest.fixture
+def procs(tmp_path: Path, ros_env: dict[str, str]) -> Iterator[ProcessGroup]:
+    log_dir = tmp_path / "proc-logs"
+    log_dir.mkdir()
+    group = ProcessGroup(log_dir, ros_env)
+    try:
+        yield group
+    finally:
+        group.stop_all()
+
+
+@pytest.fixture
+def graph(ros_env: dict[str, str]) -> Iterator[GraphProbe]:
+    probe = GraphProbe(int(ros_env["ROS_DOMAIN_ID"]))
+    try:
+        yield probe
+    finally:
+        probe.close()

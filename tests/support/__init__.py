@@ -1,0 +1,1 @@
+"""Helpers shared by the tests: ROS domains, supervised processes, graph queries."""
