@@ -52,7 +52,9 @@ class GraphProbe:
     def services(self) -> dict[str, list[str]]:
         return dict(self.node.get_service_names_and_types())
 
-    def wait_for_condition(self, condition: Callable[[], object], timeout: float, what: str) -> None:
+    def wait_for_condition(
+        self, condition: Callable[[], object], timeout: float, what: str
+    ) -> None:
         def check() -> object:
             self.spin_for(0.05)
             return condition()

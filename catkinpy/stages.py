@@ -1,0 +1,20 @@
+"""The tutorial's node stages, in order. Each has a template
+`templates/nodes/<stage>.py.j2` rendered with `node_name` and `package`."""
+
+from __future__ import annotations
+
+STAGES: tuple[str, ...] = (
+    "basic",
+    "subscribe",
+    "param",
+    "publish",
+    "service_client",
+    "service_server",
+)
+
+DEFAULT_STAGE = "basic"
+
+
+def node_template(stage: str) -> str:
+    """The template name of `stage` (which must be one of STAGES)."""
+    return f"nodes/{stage}.py.j2"
