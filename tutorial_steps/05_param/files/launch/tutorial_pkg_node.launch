@@ -1,0 +1,5 @@
+<launch>
+  <node pkg="tutorial_pkg" type="tutorial_pkg_node" name="tutorial_pkg_node" output="screen">
+    <param name="print_brightness" value="true"/>
+  </node>
+</launch>
