@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import os
 import sys
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from functools import cache
 from pathlib import Path
 
@@ -54,3 +54,22 @@ def node_environment(base: Mapping[str, str] | None = None) -> dict[str, str]:
 def python_executable() -> str:
     """The interpreter nodes run with: the one catkinpy itself runs in."""
     return sys.executable
+
+
+def node_command(source: str | os.PathLike[str], args: Sequence[str] = ()) -> list[str]:
+    """The argv that starts node `source` with ROS 1 arguments `args`
+    translated, for launch and supervisors that spawn (with
+    `node_environment()`) instead of exec'ing."""
+    from catkinpy.ros.names import translate_ros1_args
+
+    return [python_executable(), os.fspath(source), *translate_ros1_args(args)]
+
+
+def prepare_cli_environment() -> None:
+    """Give this (CLI) process the Fast DDS profile nodes get, before rclpy
+    is imported: Fast DDS reads the variable when the first participant is
+    created. LD_LIBRARY_PATH is already right here (the wheels' re-exec)."""
+    if not any(os.environ.get(var) for var in PROFILE_VARS):
+        profile = fastdds_profile()
+        if profile.is_file():
+            os.environ["FASTRTPS_DEFAULT_PROFILES_FILE"] = str(profile)
