@@ -1,0 +1,282 @@
+"""Discovery time and image latency across processes, with and without
+catkinpy's Fast DDS profile (catkinpy/ros/fastdds_profile.xml).
+
+(a) discovery: a publisher process runs; a fresh process (what a node or
+    `catkinpy node list` is) starts, and we time from its node's creation
+    until it sees the publisher's node, and until its first message arrives.
+    Repeated N times; median, p90, max and the count of slow (> 1 s) tries.
+(b) latency: 640x480 rgb8 frames at 30 Hz from one process to another,
+    receive time minus header stamp; median and p99.
+
+Run: `.venv/bin/python benchmarks/bench_transport.py [--tries N]`
+(or through `python -m benchmarks`, which calls `run()`).
+The child processes are this file with `--role ...`.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import statistics
+import subprocess
+import sys
+import time
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+REPO = Path(__file__).resolve().parent.parent
+if str(REPO) not in sys.path:
+    sys.path.insert(0, str(REPO))
+
+from catkinpy.ros.process import PROFILE_VARS, node_environment  # noqa: E402
+
+# Outside the tests' domains (1..100), still clear of ephemeral ports.
+BENCH_DOMAIN = "101"
+SLOW_S = 1.0
+SELF = str(Path(__file__).resolve())
+
+
+# --- child roles (they import rclpy; the parent never does) -----------------
+
+
+def _role_publisher(kind: str, rate: float) -> None:
+    import rclpy
+    from rclpy.executors import ExternalShutdownException
+    from rclpy.node import Node
+    from rclpy.utilities import try_shutdown
+
+    rclpy.init()
+    node = Node("bench_publisher")
+    msg: Any
+    if kind == "image":
+        from sensor_msgs.msg import Image
+
+        msg = Image(height=480, width=640, encoding="rgb8", step=640 * 3)
+        msg.data = bytes(640 * 480 * 3)
+        pub = node.create_publisher(Image, "bench_image", 5)
+    else:
+        from std_msgs.msg import Header
+
+        msg = Header()
+        pub = node.create_publisher(Header, "bench_small", 10)
+
+    def tick() -> None:
+        if kind == "image":
+            msg.header.stamp = node.get_clock().now().to_msg()
+        else:
+            msg.stamp = node.get_clock().now().to_msg()
+        pub.publish(msg)
+
+    node.create_timer(1.0 / rate, tick)
+    print("ready", flush=True)
+    try:
+        rclpy.spin(node)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        try_shutdown()
+
+
+def _role_discover() -> None:
+    """Fresh process: time to see /bench_publisher and its first message."""
+    import rclpy
+    from rclpy.node import Node
+    from rclpy.utilities import try_shutdown
+    from std_msgs.msg import Header
+
+    rclpy.init()
+    node = Node("bench_discoverer")
+    got: list[float] = []
+    node.create_subscription(Header, "bench_small", lambda _m: got.append(time.monotonic()), 10)
+    start = time.monotonic()
+    seen_at: float | None = None
+    deadline = start + 10.0
+    while time.monotonic() < deadline and (seen_at is None or not got):
+        rclpy.spin_once(node, timeout_sec=0.005)
+        if seen_at is None and "bench_publisher" in node.get_node_names():
+            seen_at = time.monotonic()
+    node_s = (seen_at - start) if seen_at is not None else None
+    msg_s = (got[0] - start) if got else None
+    print(json.dumps({"node": node_s, "message": msg_s}), flush=True)
+    try_shutdown()
+
+
+def _role_latency(frames: int) -> None:
+    import rclpy
+    from rclpy.node import Node
+    from rclpy.time import Time
+    from rclpy.utilities import try_shutdown
+    from sensor_msgs.msg import Image
+
+    rclpy.init()
+    node = Node("bench_receiver")
+    lat: list[float] = []
+    skip = [15]  # the first frames include discovery and allocation
+
+    def receive(msg: Image) -> None:
+        now = node.get_clock().now()
+        if skip[0] > 0:
+            skip[0] -= 1
+            return
+        lat.append((now - Time.from_msg(msg.header.stamp)).nanoseconds / 1e6)
+
+    node.create_subscription(Image, "bench_image", receive, 5)
+    deadline = time.monotonic() + 30.0
+    while len(lat) < frames and time.monotonic() < deadline:
+        rclpy.spin_once(node, timeout_sec=0.1)
+    print(json.dumps({"latency_ms": lat}), flush=True)
+    try_shutdown()
+
+
+# --- the parent: orchestration and figures -----------------------------------
+
+
+def _env(with_profile: bool, discovery_range: str) -> dict[str, str]:
+    base = {k: v for k, v in os.environ.items() if k not in PROFILE_VARS}
+    base["ROS_DOMAIN_ID"] = BENCH_DOMAIN
+    base["ROS_AUTOMATIC_DISCOVERY_RANGE"] = discovery_range
+    env = node_environment(base)
+    if not with_profile:
+        for var in PROFILE_VARS:
+            env.pop(var, None)
+    return env
+
+
+def _start(role: Sequence[str], env: dict[str, str]) -> subprocess.Popen[str]:
+    proc = subprocess.Popen(
+        [sys.executable, SELF, "--role", *role],
+        env=env,
+        stdout=subprocess.PIPE,
+        text=True,
+    )
+    assert proc.stdout is not None
+    line = proc.stdout.readline()
+    if line.strip() != "ready":
+        proc.kill()
+        raise RuntimeError(f"publisher did not start: {line!r}")
+    return proc
+
+
+def _stop(proc: subprocess.Popen[str]) -> None:
+    proc.terminate()
+    try:
+        proc.wait(timeout=5)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        proc.wait()
+
+
+def _percentile(values: Sequence[float], q: float) -> float:
+    ordered = sorted(values)
+    index = min(len(ordered) - 1, max(0, round(q * (len(ordered) - 1))))
+    return ordered[index]
+
+
+def _summary(values: Sequence[float]) -> dict[str, float]:
+    return {
+        "median": statistics.median(values),
+        "p90": _percentile(values, 0.9),
+        "p99": _percentile(values, 0.99),
+        "max": max(values),
+    }
+
+
+def measure_discovery(with_profile: bool, discovery_range: str, tries: int) -> dict[str, Any]:
+    env = _env(with_profile, discovery_range)
+    pub = _start(["publisher", "small", "50"], env)
+    node_times: list[float] = []
+    msg_times: list[float] = []
+    failures = 0
+    try:
+        for _ in range(tries):
+            out = subprocess.run(
+                [sys.executable, SELF, "--role", "discover"],
+                env=env, capture_output=True, text=True, timeout=30,
+            )
+            result = json.loads(out.stdout.strip().splitlines()[-1])
+            if result["node"] is None or result["message"] is None:
+                failures += 1
+                continue
+            node_times.append(result["node"])
+            msg_times.append(result["message"])
+    finally:
+        _stop(pub)
+    return {
+        "node": _summary(node_times) if node_times else {},
+        "message": _summary(msg_times) if msg_times else {},
+        "slow": sum(1 for t in msg_times if t > SLOW_S),
+        "failures": failures,
+        "tries": tries,
+    }
+
+
+def measure_latency(with_profile: bool, frames: int) -> dict[str, float]:
+    env = _env(with_profile, "LOCALHOST")
+    pub = _start(["publisher", "image", "30"], env)
+    try:
+        out = subprocess.run(
+            [sys.executable, SELF, "--role", "latency", str(frames)],
+            env=env, capture_output=True, text=True, timeout=60,
+        )
+    finally:
+        _stop(pub)
+    lat = json.loads(out.stdout.strip().splitlines()[-1])["latency_ms"]
+    return {**_summary(lat), "frames": float(len(lat))}
+
+
+def _fmt(summary: dict[str, float], unit: float = 1.0, suffix: str = "s") -> str:
+    if not summary:
+        return "n/a"
+    return " ".join(
+        f"{key} {summary[key] * unit:.3f}{suffix}" for key in ("median", "p90", "p99", "max")
+    )
+
+
+def run(tries: int = 20, frames: int = 150) -> dict[str, Any]:
+    """Measure both cases with and without the profile; print and return figures."""
+    figures: dict[str, Any] = {}
+    for discovery_range in ("LOCALHOST", "SUBNET"):
+        for with_profile in (False, True):
+            label = f"discovery {discovery_range} {'profile' if with_profile else 'default'}"
+            result = measure_discovery(with_profile, discovery_range, tries)
+            figures[label] = result
+            print(
+                f"{label:36} node: {_fmt(result['node'])}\n{'':36} first msg: "
+                f"{_fmt(result['message'])}  slow(>{SLOW_S:.0f}s) {result['slow']}/{tries}"
+                f" failed {result['failures']}",
+                flush=True,
+            )
+    for with_profile in (False, True):
+        label = f"latency 640x480 rgb8 30Hz {'profile' if with_profile else 'default'}"
+        result = measure_latency(with_profile, frames)
+        figures[label] = result
+        print(f"{label:36} {_fmt(result, 1.0, 'ms')} ({int(result['frames'])} frames)", flush=True)
+    base = figures["latency 640x480 rgb8 30Hz default"]["median"]
+    tuned = figures["latency 640x480 rgb8 30Hz profile"]["median"]
+    print(f"latency median ratio default/profile: {base / tuned:.1f}x", flush=True)
+    return figures
+
+
+def main(argv: Sequence[str]) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0] if __doc__ else None)
+    parser.add_argument("--role", nargs="+")
+    parser.add_argument("--tries", type=int, default=20)
+    parser.add_argument("--frames", type=int, default=150)
+    options = parser.parse_args(argv)
+    if options.role:
+        role, *rest = options.role
+        if role == "publisher":
+            _role_publisher(rest[0], float(rest[1]))
+        elif role == "discover":
+            _role_discover()
+        elif role == "latency":
+            _role_latency(int(rest[0]))
+        return 0
+    run(options.tries, options.frames)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
