@@ -52,6 +52,9 @@ def _root(
 
 # One module per command group, in the order `--help` lists them.
 COMMAND_MODULES: list[str] = [
+    "workspace_cmds",
+    "make_cmd",
+    "shell_cmds",
 ]
 
 
