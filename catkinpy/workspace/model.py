@@ -29,6 +29,7 @@ class Dependency:
     name: str
     tag: str
     line: int
+    condition: str | None = None  # REP 149; only dependencies whose condition holds are kept
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,330 @@
+"""Reading the executables a package declares in its CMakeLists.txt.
+
+Not a CMake interpreter: the file is tokenised with CMake's own syntax
+(command names are case-insensitive, quoted, bracket and unquoted arguments,
+`#` and `#[[...]]` comments, calls spanning lines) and three kinds of calls are
+evaluated in order, whatever `if()` surrounds them:
+
+- `project(NAME ...)` and `set(VAR value ...)`: variables for `${...}`;
+- `add_executable(NAME [WIN32|MACOSX_BUNDLE|EXCLUDE_FROM_ALL] src/node.py ...)`;
+- `catkin_install_python(PROGRAMS scripts/a.py ... DESTINATION ...)`: one
+  executable per program, named after its file (`a.py`), as rosrun sees it.
+
+Sources are relative to the package folder. Line comments that hold one of the
+two executable calls (the catkin template's `# add_executable(...)`) are kept
+as `commented_executables`, so a learner can be told which line to uncomment.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+from catkinpy.errors import PackageError
+from catkinpy.workspace.model import CommentedExecutable, Executable
+from catkinpy.workspace.package_xml import display_path
+
+CMAKE_LISTS = "CMakeLists.txt"
+_IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
+_BRACKET_OPEN = re.compile(r"\[(=*)\[")
+_VARIABLE = re.compile(r"\$(ENV|CACHE)?\{([^${}]*)\}")
+_COMMENTED_CALL = re.compile(r"^\s*(add_executable|catkin_install_python)\s*\(", re.IGNORECASE)
+_ADD_EXECUTABLE_OPTIONS = {"WIN32", "MACOSX_BUNDLE", "EXCLUDE_FROM_ALL"}
+_ESCAPES = {"n": "\n", "t": "\t", "r": "\r", "0": "\0"}
+# A guard against `set(A ${A}${A})` repeated until memory runs out.
+_MAX_VALUE = 65536
+
+
+@dataclass(frozen=True)
+class CMakeArgument:
+    text: str
+    quoted: bool
+    line: int
+
+
+@dataclass(frozen=True)
+class CMakeCommand:
+    name: str  # lower case
+    arguments: tuple[CMakeArgument, ...]
+    line: int
+
+
+@dataclass(frozen=True)
+class CMakeInfo:
+    project: str | None = None
+    executables: tuple[Executable, ...] = ()
+    commented_executables: tuple[CommentedExecutable, ...] = ()
+
+
+class CMakeSyntaxError(ValueError):
+    def __init__(self, line: int, message: str) -> None:
+        super().__init__(message)
+        self.line = line
+        self.message = message
+
+
+class _Scanner:
+    """CMake's lexical rules over one text; collects commands and line comments."""
+
+    def __init__(self, text: str) -> None:
+        self.text = text
+        self.pos = 0
+        self.line = 1
+        self.commands: list[CMakeCommand] = []
+        self.comments: list[tuple[int, str]] = []
+
+    def advance(self, end: int) -> str:
+        chunk = self.text[self.pos : end]
+        self.line += chunk.count("\n")
+        self.pos = end
+        return chunk
+
+    def skip_space(self) -> None:
+        end = self.pos
+        while end < len(self.text) and self.text[end] in " \t\r\n":
+            end += 1
+        self.advance(end)
+
+    def bracket(self, start_line: int, what: str) -> str:
+        """A `[==[ ... ]==]` at pos; returns its content."""
+        match = _BRACKET_OPEN.match(self.text, self.pos)
+        assert match is not None
+        close = f"]{match.group(1)}]"
+        end = self.text.find(close, match.end())
+        if end < 0:
+            raise CMakeSyntaxError(start_line, f"unterminated bracket {what}")
+        self.advance(match.end())
+        content = self.advance(end)
+        self.advance(end + len(close))
+        return content[1:] if content.startswith("\n") else content
+
+    def comment(self) -> None:
+        self.pos += 1  # the '#'
+        if _BRACKET_OPEN.match(self.text, self.pos):
+            self.bracket(self.line, "comment")
+            return
+        end = self.text.find("\n", self.pos)
+        end = len(self.text) if end < 0 else end
+        line = self.line
+        self.comments.append((line, self.advance(end)))
+
+    def quoted(self) -> str:
+        start_line = self.line
+        out: list[str] = []
+        index = self.pos + 1
+        while index < len(self.text):
+            char = self.text[index]
+            if char == '"':
+                self.advance(index + 1)
+                return "".join(out)
+            if char == "\\" and index + 1 < len(self.text):
+                following = self.text[index + 1]
+                if following != "\n":  # a backslash-newline continues the line
+                    out.append(_ESCAPES.get(following, following))
+                index += 2
+                continue
+            out.append(char)
+            index += 1
+        raise CMakeSyntaxError(start_line, "unterminated quoted argument")
+
+    def unquoted(self) -> str:
+        out: list[str] = []
+        index = self.pos
+        while index < len(self.text) and self.text[index] not in ' \t\r\n()"#':
+            char = self.text[index]
+            if char == "\\" and index + 1 < len(self.text):
+                following = self.text[index + 1]
+                out.append(_ESCAPES.get(following, "\\;" if following == ";" else following))
+                index += 2
+                continue
+            out.append(char)
+            index += 1
+        self.advance(index)
+        return "".join(out)
+
+    def arguments(self, name: str, open_line: int) -> list[CMakeArgument]:
+        arguments: list[CMakeArgument] = []
+        depth = 1
+        while True:
+            self.skip_space()
+            if self.pos >= len(self.text):
+                raise CMakeSyntaxError(
+                    open_line, f"unbalanced parentheses: '{name}(' is never closed"
+                )
+            char, line = self.text[self.pos], self.line
+            if char == ")":
+                self.pos += 1
+                depth -= 1
+                if depth == 0:
+                    return arguments
+            elif char == "(":
+                self.pos += 1
+                depth += 1
+            elif char == "#":
+                self.comment()
+            elif char == '"':
+                arguments.append(CMakeArgument(self.quoted(), True, line))
+            elif _BRACKET_OPEN.match(self.text, self.pos):
+                arguments.append(CMakeArgument(self.bracket(line, "argument"), True, line))
+            else:
+                arguments.append(CMakeArgument(self.unquoted(), False, line))
+
+    def scan(self) -> _Scanner:
+        while True:
+            self.skip_space()
+            if self.pos >= len(self.text):
+                return self
+            char, line = self.text[self.pos], self.line
+            if char == "#":
+                self.comment()
+                continue
+            match = _IDENTIFIER.match(self.text, self.pos)
+            if match is None:
+                if char == ")":
+                    raise CMakeSyntaxError(line, "unbalanced parentheses: ')' without '('")
+                raise CMakeSyntaxError(line, f"expected a command, found {char!r}")
+            name = self.advance(match.end())
+            self.skip_space()
+            if not self.text.startswith("(", self.pos):
+                raise CMakeSyntaxError(line, f"expected '(' after {name}")
+            self.pos += 1
+            arguments = self.arguments(name, line)
+            self.commands.append(CMakeCommand(name.lower(), tuple(arguments), line))
+
+
+class _Evaluator:
+    """Variables and the executables of the evaluated calls."""
+
+    def __init__(self, package_dir: Path) -> None:
+        self.package_dir = package_dir
+        folder = str(package_dir)
+        self.variables: dict[str, str] = {
+            "CMAKE_CURRENT_SOURCE_DIR": folder,
+            "CMAKE_CURRENT_LIST_DIR": folder,
+            "CMAKE_SOURCE_DIR": folder,
+        }
+        self.project: str | None = None
+        self.executables: list[Executable] = []
+
+    def expand(self, text: str) -> str:
+        for _ in range(100):  # innermost first: ${${NAME}_DIR}
+            expanded = _VARIABLE.sub(
+                lambda m: "" if m.group(1) else self.variables.get(m.group(2), ""), text
+            )
+            if expanded == text or len(expanded) > _MAX_VALUE:
+                return expanded[:_MAX_VALUE]
+            text = expanded
+        return text
+
+    def values(self, command: CMakeCommand) -> list[tuple[str, int]]:
+        """Arguments after expansion; unquoted ones split on `;` as CMake lists."""
+        values: list[tuple[str, int]] = []
+        for argument in command.arguments:
+            text = self.expand(argument.text)
+            if argument.quoted:
+                values.append((text, argument.line))
+            else:
+                values.extend((part, argument.line) for part in text.split(";") if part)
+        return values
+
+    def source(self, text: str) -> Path:
+        return Path(os.path.normpath(self.package_dir / text))
+
+    def run(self, command: CMakeCommand) -> list[Executable]:
+        args = self.values(command)
+        words = [text for text, _ in args]
+        if command.name == "project" and words:
+            self.project = words[0]
+            folder = str(self.package_dir)
+            for key, value in (
+                ("PROJECT_NAME", words[0]),
+                ("CMAKE_PROJECT_NAME", words[0]),
+                ("PROJECT_SOURCE_DIR", folder),
+                (f"{words[0]}_SOURCE_DIR", folder),
+            ):
+                self.variables[key] = value
+        elif command.name == "set" and words:
+            rest = words[1:]
+            if "CACHE" in rest:
+                rest = rest[: rest.index("CACHE")]
+            if rest and rest[-1] == "PARENT_SCOPE":
+                rest = rest[:-1]
+            self.variables[words[0]] = ";".join(rest)[:_MAX_VALUE]
+        elif command.name == "unset" and words:
+            self.variables.pop(words[0], None)
+        elif command.name == "add_executable" and len(words) >= 2:
+            sources = [(text, line) for text, line in args[1:]]
+            sources = [(t, n) for t, n in sources if t not in _ADD_EXECUTABLE_OPTIONS]
+            if sources and sources[0][0] not in ("IMPORTED", "ALIAS"):
+                text, _ = next(((t, n) for t, n in sources if t.endswith(".py")), sources[0])
+                return [Executable(words[0], self.source(text), f"{CMAKE_LISTS}:{command.line}")]
+        elif command.name == "catkin_install_python" and words[:1] == ["PROGRAMS"]:
+            found = []
+            for text, line in args[1:]:
+                if text == "DESTINATION":
+                    break
+                declared_at = f"{CMAKE_LISTS}:{line}"
+                found.append(Executable(Path(text).name, self.source(text), declared_at))
+            return found
+        return []
+
+
+def _commented(scanner: _Scanner, evaluator: _Evaluator) -> list[CommentedExecutable]:
+    by_line = dict(scanner.comments)
+    found: list[CommentedExecutable] = []
+    for line, comment in scanner.comments:
+        body = comment.lstrip("#")
+        if not _COMMENTED_CALL.match(body):
+            continue
+        # A commented call may span several commented lines.
+        text, next_line = body, line + 1
+        while text.count("(") > text.count(")") and next_line in by_line and next_line < line + 50:
+            text += "\n" + by_line[next_line].lstrip("#")
+            next_line += 1
+        try:
+            commands = _Scanner(text).scan().commands
+        except CMakeSyntaxError:
+            continue
+        for command in commands[:1]:
+            for exe in evaluator.run(command):
+                found.append(CommentedExecutable(exe.name, exe.source, line))
+    return found
+
+
+def parse_cmake_text(text: str, path: Path) -> CMakeInfo:
+    """Read the CMakeLists.txt `path` whose content is `text`."""
+    try:
+        scanner = _Scanner(text).scan()
+    except CMakeSyntaxError as exc:
+        shown = display_path(path)
+        raise PackageError(
+            f"{shown}:{exc.line}: {exc.message}",
+            hint="CMake calls look like `add_executable(NAME src/node.py)`; "
+            "every '(' needs its ')'",
+        ) from None
+    evaluator = _Evaluator(path.parent)
+    executables: list[Executable] = []
+    for command in scanner.commands:
+        executables.extend(evaluator.run(command))
+    return CMakeInfo(
+        project=evaluator.project,
+        executables=tuple(executables),
+        commented_executables=tuple(_commented(scanner, evaluator)),
+    )
+
+
+def read_cmake_lists(path: Path) -> CMakeInfo:
+    """The project and executables of the CMakeLists.txt at `path`; a package
+    without one has none."""
+    try:
+        data = path.read_bytes()
+    except FileNotFoundError:
+        return CMakeInfo()
+    except OSError as exc:
+        raise PackageError(
+            f"cannot read {display_path(path)}: {exc.strerror or exc}",
+            hint="check that the file is readable",
+        ) from exc
+    return parse_cmake_text(data.decode("utf-8", errors="replace"), path)

@@ -1,0 +1,346 @@
+"""Reading package.xml: formats 1, 2 and 3 (REP 127, 140, 149).
+
+The rules follow catkin_pkg's `parse_package_string` and `Package.validate`
+(required tags, X.Y.Z versions, maintainer emails, the tags each format
+allows), but every problem of a file is collected and reported at once, each
+as `path:line: message`, so a learner fixes them in one go.
+
+The XML parser never touches the network, never loads a DTD and never expands
+entities: a `<!DOCTYPE>` declaring entities, or an entity reference, is a
+problem (billion-laughs files cost nothing). REP 149 conditions are evaluated
+for ROS 2 Jazzy on Python 3 (see conditions.py); dependencies whose condition
+does not hold are dropped.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+from pathlib import Path
+from typing import Any, cast
+
+from lxml import etree
+
+from catkinpy.errors import PackageError
+from catkinpy.workspace.conditions import ConditionSyntaxError, evaluate_condition
+from catkinpy.workspace.model import Dependency, PackageManifest, Person
+
+MANIFEST_NAME = "package.xml"
+FORMATS = (1, 2, 3)
+REP_140 = "https://www.ros.org/reps/rep-0140.html"
+
+# catkin_pkg's (loose) name rule; REP 144's stricter one is checked by validate.py.
+_NAME = re.compile(r"^[a-zA-Z0-9][a-zA-Z0-9_-]*$")
+_VERSION = re.compile(r"^[0-9]+\.[0-9]+\.[0-9]+$")
+_EMAIL = re.compile(
+    r"^[-a-zA-Z0-9_%+]+(\.[-a-zA-Z0-9_%+]+)*@[-a-zA-Z0-9%]+(\.[-a-zA-Z0-9%]+)*\.[a-zA-Z]{2,}$"
+)
+_VERSION_ATTRS = ("version_lt", "version_lte", "version_eq", "version_gte", "version_gt")
+_SYNTAX_SUFFIX = re.compile(r",? line \d+, column \d+(?: \(.*\))?$")
+
+DEPEND_TAGS: dict[int, tuple[str, ...]] = {
+    1: ("build_depend", "buildtool_depend", "run_depend", "test_depend"),
+    2: (
+        "depend",
+        "build_depend",
+        "build_export_depend",
+        "buildtool_depend",
+        "buildtool_export_depend",
+        "exec_depend",
+        "test_depend",
+        "doc_depend",
+    ),
+}
+DEPEND_TAGS[3] = DEPEND_TAGS[2]
+# What `<depend>` stands for (REP 140), for the redundancy check.
+_DEPEND_EXPANDS = ("build_depend", "build_export_depend", "exec_depend")
+
+Problems = list[tuple[int, str]]
+
+
+def display_path(path: Path) -> str:
+    """`path` relative to the current folder when it lies below it (what a
+    learner types), else as given."""
+    try:
+        relative = os.path.relpath(path)
+    except (OSError, ValueError):
+        return str(path)
+    return str(path) if relative.startswith("..") else relative
+
+
+def _known_attributes(package_format: int) -> dict[str, tuple[str, ...]]:
+    depend_attrs = _VERSION_ATTRS + (("condition",) if package_format > 2 else ())
+    known: dict[str, tuple[str, ...]] = {
+        "name": (),
+        "version": ("compatibility",),
+        "description": (),
+        "maintainer": ("email",),
+        "license": ("file",) if package_format > 2 else (),
+        "url": ("type",),
+        "author": ("email",),
+        "conflict": depend_attrs,
+        "replace": depend_attrs,
+        "export": (),
+    }
+    for tag in DEPEND_TAGS[package_format]:
+        known[tag] = depend_attrs
+    if package_format > 2:
+        known["group_depend"] = ("condition",)
+        known["member_of_group"] = ("condition",)
+    return known
+
+
+def _line(node: etree._Element, default: int) -> int:
+    line = node.sourceline
+    return line if isinstance(line, int) and line > 0 else default
+
+
+def _text(node: etree._Element) -> str:
+    """The element's own text (not that of child elements), whitespace-collapsed."""
+    parts = [node.text or ""] + [child.tail or "" for child in node]
+    return " ".join("".join(parts).split())
+
+
+def _holds(node: etree._Element, problems: Problems) -> bool:
+    condition = node.get("condition")
+    if condition is None:
+        return True
+    try:
+        return evaluate_condition(condition)
+    except ConditionSyntaxError as exc:
+        problems.append((_line(node, 1), f"invalid condition {condition!r}: {exc}"))
+        return False
+
+
+_NO_ENTITIES = "package.xml must not use entities and catkinpy never expands them"
+
+
+def _doctype_line(data: bytes) -> int:
+    return data[: max(data.find(b"<!DOCTYPE"), 0)].count(b"\n") + 1
+
+
+def _check_entities(root: etree._Element, data: bytes, problems: Problems) -> None:
+    dtd = root.getroottree().docinfo.internalDTD
+    if dtd is not None:
+        # (lxml-stubs lacks DTD.iterentities)
+        names = [str(entity.name) for entity in cast(Any, dtd).iterentities()]
+        if names:
+            message = f"the DOCTYPE declares entities ({', '.join(names)}); {_NO_ENTITIES}"
+            problems.append((_doctype_line(data), message))
+    for node in root.iter(etree.Entity):
+        problems.append((_line(node, 1), f"entity {node.text} is not expanded; write the text"))
+
+
+def _check_tags(
+    root: etree._Element, package_format: int, problems: Problems
+) -> list[etree._Element]:
+    """The element children of <package>, checking tags, attributes and nesting."""
+    known = _known_attributes(package_format)
+    elements = [child for child in root if isinstance(child.tag, str)]
+    for key in map(str, root.attrib):
+        if key != "format" and not key.startswith("{"):
+            problems.append((_line(root, 1), f"<package> does not take attribute {key!r}"))
+    for node in elements:
+        line = _line(node, 1)
+        tag = str(node.tag)
+        if tag not in known:
+            message = f"unknown tag <{tag}> for format {package_format}"
+            if tag == "run_depend" and package_format >= 2:
+                message += " (use <exec_depend> instead of <run_depend> from format 2 on)"
+            elif tag in DEPEND_TAGS[2] and package_format < 2:
+                message += f' (<{tag}> needs <package format="2">, or use <run_depend>)'
+            problems.append((line, message))
+            continue
+        for attribute in map(str, node.attrib):
+            if attribute not in known[tag] and not attribute.startswith("{"):
+                problems.append((line, f"<{tag}> does not take attribute {attribute!r}"))
+        children = [str(child.tag) for child in node if isinstance(child.tag, str)]
+        if children and tag not in ("description", "export"):
+            listed = ", ".join(f"<{child}>" for child in children)
+            problems.append((line, f"<{tag}> must not contain elements ({listed})"))
+    return elements
+
+
+def _single(
+    elements: list[etree._Element], tag: str, root_line: int, problems: Problems
+) -> etree._Element | None:
+    nodes = [node for node in elements if node.tag == tag]
+    if not nodes:
+        problems.append((root_line, f"missing <{tag}>"))
+        return None
+    for extra in nodes[1:]:
+        problems.append((_line(extra, root_line), f"more than one <{tag}>"))
+    return nodes[0]
+
+
+def _people(
+    elements: list[etree._Element], tag: str, problems: Problems, *, email_required: bool
+) -> tuple[Person, ...]:
+    people: list[Person] = []
+    for node in elements:
+        if node.tag != tag:
+            continue
+        name, email, line = _text(node), node.get("email"), _line(node, 1)
+        if email is None and email_required:
+            problems.append((line, f"<{tag}> {name!r} has no email attribute"))
+        elif email is not None and not _EMAIL.match(email):
+            problems.append((line, f"<{tag}> {name!r} has an invalid email {email!r}"))
+        people.append(Person(name, email))
+    return tuple(people)
+
+
+def _dependencies(
+    elements: list[etree._Element], package_format: int, name: str, problems: Problems
+) -> tuple[Dependency, ...]:
+    tags = DEPEND_TAGS[package_format]
+    found: list[Dependency] = []
+    for node in elements:
+        tag = str(node.tag)
+        if tag not in tags:
+            continue
+        line = _line(node, 1)
+        dep_name = _text(node)
+        if not dep_name:
+            problems.append((line, f"empty <{tag}>"))
+            continue
+        if not _holds(node, problems):
+            continue
+        if dep_name == name:
+            problems.append((line, f"{name!r} must not depend on itself (<{tag}>)"))
+        found.append(Dependency(dep_name, tag, line, node.get("condition")))
+    by_tag = {(dep.tag, dep.name): dep for dep in found}
+    for dep in found:
+        if dep.tag != "depend":
+            continue
+        for other in _DEPEND_EXPANDS:
+            twin = by_tag.get((other, dep.name))
+            if twin is not None:
+                problems.append(
+                    (dep.line, f"<depend>{dep.name}</depend> repeats <{other}> of line {twin.line}")
+                )
+    return tuple(found)
+
+
+def _build_type(elements: list[etree._Element], problems: Problems) -> str:
+    exports = [node for node in elements if node.tag == "export"]
+    for extra in exports[1:]:
+        problems.append((_line(extra, 1), "more than one <export>"))
+    if not exports:
+        return "catkin"
+    types = [
+        node for node in exports[0] if node.tag == "build_type" and _holds(node, problems)
+    ]
+    for extra in types[1:]:
+        problems.append((_line(extra, 1), "more than one <build_type> applies"))
+    return _text(types[0]) if types and _text(types[0]) else "catkin"
+
+
+def _manifest(path: Path, data: bytes, problems: Problems) -> PackageManifest | None:
+    parser = etree.XMLParser(
+        resolve_entities=False, no_network=True, load_dtd=False, huge_tree=False
+    )
+    try:
+        root = etree.fromstring(data, parser)
+    except etree.XMLSyntaxError as exc:
+        message = _SYNTAX_SUFFIX.sub("", str(exc.msg or exc))
+        if "amplification" in message or "entity reference loop" in message.lower():
+            # libxml2 refuses nested entities even unexpanded; its line is unreliable.
+            problems.append((_doctype_line(data), f"{_NO_ENTITIES} ({message})"))
+        else:
+            problems.append((exc.lineno or 1, f"malformed XML: {message}"))
+        return None
+    if root is None:  # pragma: no cover - lxml raises for empty documents
+        problems.append((1, "malformed XML: no root element"))
+        return None
+    root_line = _line(root, 1)
+    if root.tag != "package":
+        problems.append((root_line, f"the root element is <{root.tag}>, expected <package>"))
+        return None
+    _check_entities(root, data, problems)
+
+    raw_format = root.get("format", "1").strip()
+    package_format = int(raw_format) if raw_format in ("1", "2", "3") else 3
+    if raw_format not in ("1", "2", "3"):
+        problems.append((root_line, f"format {raw_format!r} is not one of 1, 2, 3"))
+    elements = _check_tags(root, package_format, problems)
+
+    name_node = _single(elements, "name", root_line, problems)
+    name = _text(name_node) if name_node is not None else ""
+    name_line = _line(name_node, root_line) if name_node is not None else root_line
+    if name_node is not None and not name:
+        problems.append((name_line, "<name> is empty"))
+    elif name and not _NAME.match(name):
+        message = f"package name {name!r} may only hold letters, digits, '_' and '-'"
+        problems.append((name_line, message))
+
+    version_node = _single(elements, "version", root_line, problems)
+    version = _text(version_node) if version_node is not None else ""
+    if version_node is not None and not _VERSION.match(version):
+        problems.append(
+            (_line(version_node, root_line), f"version {version!r} is not X.Y.Z (e.g. 0.1.0)")
+        )
+
+    description_node = _single(elements, "description", root_line, problems)
+    description = ""
+    if description_node is not None:
+        description = " ".join("".join(map(str, description_node.itertext())).split())
+        if not description:
+            problems.append((_line(description_node, root_line), "<description> is empty"))
+
+    maintainers = _people(elements, "maintainer", problems, email_required=True)
+    if not maintainers:
+        example = '<maintainer email="you@example.com">You</maintainer>'
+        problems.append((root_line, f"no <maintainer> (add {example})"))
+    authors = _people(elements, "author", problems, email_required=False)
+
+    licenses: list[str] = []
+    for node in elements:
+        if node.tag == "license":
+            licenses.append(_text(node))
+            if not licenses[-1]:
+                problems.append((_line(node, root_line), "<license> is empty"))
+    if not licenses:
+        problems.append((root_line, "no <license> (e.g. <license>BSD</license>)"))
+
+    return PackageManifest(
+        path=path,
+        format=package_format,
+        name=name,
+        version=version,
+        description=description,
+        maintainers=maintainers,
+        licenses=tuple(licenses),
+        authors=authors,
+        dependencies=_dependencies(elements, package_format, name, problems),
+        build_type=_build_type(elements, problems),
+        name_line=name_line,
+    )
+
+
+def parse_package_bytes(data: bytes, path: Path) -> PackageManifest:
+    """Parse the content of `path` (given as bytes). Raises PackageError with
+    every problem as a detail line `path:line: message`."""
+    problems: Problems = []
+    manifest = _manifest(path, data, problems)
+    if problems or manifest is None:
+        shown = display_path(path)
+        problems.sort(key=lambda problem: problem[0])
+        count = len(problems)
+        raise PackageError(
+            f"{shown} has {count} problem{'s' if count != 1 else ''}",
+            hint=f"fix the lines listed; REP 140 describes every tag: {REP_140}",
+            details=[f"{shown}:{line}: {message}" for line, message in problems],
+        )
+    return manifest
+
+
+def parse_package_xml(path: Path) -> PackageManifest:
+    """Parse one package.xml file (see the module docstring)."""
+    try:
+        data = path.read_bytes()
+    except OSError as exc:
+        raise PackageError(
+            f"cannot read {display_path(path)}: {exc.strerror or exc}",
+            hint="check that the file exists and is readable",
+        ) from exc
+    return parse_package_bytes(data, path)
