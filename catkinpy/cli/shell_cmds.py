@@ -1,0 +1,32 @@
+"""`catkinpy shell-init`: the ROS 1 command names as shell functions."""
+
+from __future__ import annotations
+
+import typer
+
+
+def shell_init(
+    shell: str = typer.Option(
+        "bash", "--shell", help="The shell reading the output: bash, zsh or sh.", metavar="SHELL"
+    ),
+) -> None:
+    """Print shell functions (catkin_make, rosrun, roslaunch, rostopic, ...)
+    that call catkinpy, so the tutorial's commands run verbatim. Needs no
+    workspace; `source WS/devel/setup.sh` defines the same functions.
+
+    Example: eval "$(catkinpy shell-init)"   (in ~/.bashrc or ~/.zshrc)
+    """
+    from catkinpy.errors import UsageError
+    from catkinpy.shell_functions import SHELLS, render_shell_functions
+
+    if shell not in SHELLS:
+        raise UsageError(
+            f"unknown shell {shell!r}", hint=f"use one of: {', '.join(SHELLS)}"
+        )
+    print(f"# catkinpy shell-init --shell {shell}")
+    print(render_shell_functions(shell=shell), end="")
+
+
+def register(app: typer.Typer) -> None:
+    app.command("shell-init")(shell_init)
+    app.command("shell_init", hidden=True)(shell_init)

@@ -1,0 +1,119 @@
+"""The ROS 1 command names a learner types, as shell functions calling catkinpy.
+
+`devel/setup.sh|bash|zsh` and `catkinpy shell-init` both emit these, so the
+tutorial's commands (`catkin_make`, `rosrun tutorial_pkg tutorial_pkg_node`)
+run verbatim. A new ROS 1 tool is one more entry in SHELL_FUNCTIONS.
+
+The text is built here in plain Python rather than through Jinja2 because
+`shell-init` runs on every new shell and must stay cheap. Every body is POSIX
+sh (dash, bash and zsh read it alike).
+"""
+
+from __future__ import annotations
+
+import os
+import shlex
+import sys
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+
+SHELLS = ("sh", "bash", "zsh")
+
+
+@dataclass(frozen=True)
+class ShellFunction:
+    """`name "$@"` runs `catkinpy <command...> "$@"`; with `subcommands`, the
+    first argument picks the catkinpy command (`rospack find X` → `catkinpy
+    find X`); with `body`, the function is that text (`{catkinpy}` replaced)."""
+
+    name: str
+    command: tuple[str, ...] = ()
+    subcommands: Mapping[str, tuple[str, ...]] = field(default_factory=dict)
+    body: str | None = None
+
+
+_ROSCD_BODY = """\
+  if [ $# -eq 0 ]; then
+    if [ -n "${CATKINPY_DEVEL:-}" ]; then
+      cd "$CATKINPY_DEVEL"
+      return
+    fi
+    echo "roscd: no workspace sourced; source WS/devel/setup.sh first or give a package" >&2
+    return 1
+  fi
+  local _catkinpy_pkg _catkinpy_dir
+  _catkinpy_pkg=${1%%/*}
+  _catkinpy_dir=$({catkinpy} find "$_catkinpy_pkg") || return 1
+  cd "$_catkinpy_dir${1#"$_catkinpy_pkg"}"
+"""
+
+_ROSCORE_BODY = """\
+  echo "roscore: nothing to start: ROS 2 nodes find each other without a master"
+  return 0
+"""
+
+SHELL_FUNCTIONS: tuple[ShellFunction, ...] = (
+    ShellFunction("catkin_init_workspace", ("init_workspace",)),
+    ShellFunction("catkin_make", ("make",)),
+    ShellFunction("catkin_create_pkg", ("create_pkg",)),
+    ShellFunction("rosrun", ("run",)),
+    ShellFunction("roslaunch", ("launch",)),
+    ShellFunction("rosnode", ("node",)),
+    ShellFunction("rostopic", ("topic",)),
+    ShellFunction("rosservice", ("service",)),
+    ShellFunction("rosparam", ("param",)),
+    ShellFunction("rosmsg", ("msg",)),
+    ShellFunction("rossrv", ("srv",)),
+    ShellFunction("rospack", subcommands={"find": ("find",), "list": ("list",)}),
+    ShellFunction("roscd", body=_ROSCD_BODY),
+    ShellFunction("rqt_graph", ("graph",)),
+    ShellFunction("roscore", body=_ROSCORE_BODY),
+)
+
+
+def catkinpy_command() -> str:
+    """How the shell calls this very catkinpy: the console script next to the
+    interpreter (the venv's bin/), else `python -m catkinpy`. Shell-quoted."""
+    script = Path(sys.executable).parent / "catkinpy"
+    if script.is_file() and os.access(script, os.X_OK):
+        return shlex.quote(str(script))
+    return f"{shlex.quote(sys.executable)} -m catkinpy"
+
+
+def catkinpy_bin_dir() -> str:
+    """The folder that must be on PATH for `catkinpy` to be found. Not
+    resolved: a venv's python is a symlink out of the venv."""
+    return str(Path(sys.executable).parent)
+
+
+def _body(function: ShellFunction, catkinpy: str) -> str:
+    if function.body is not None:
+        return function.body.replace("{catkinpy}", catkinpy)
+    if function.subcommands:
+        lines = ['  case "${1:-}" in']
+        for word, command in function.subcommands.items():
+            lines.append(f'    {word}) shift; {catkinpy} {" ".join(command)} "$@" ;;')
+        choices = ", ".join(f"{function.name} {word}" for word in function.subcommands)
+        lines.append(
+            f'    *) echo "{function.name}: catkinpy provides {choices}" >&2; return 2 ;;'
+        )
+        lines.append("  esac")
+        return "\n".join(lines) + "\n"
+    return f'  {catkinpy} {" ".join(function.command)} "$@"\n'
+
+
+def render_shell_functions(catkinpy: str | None = None, shell: str = "sh") -> str:
+    """The definitions of every function of SHELL_FUNCTIONS for `shell`
+    (one of SHELLS; the text is the same POSIX sh for all three)."""
+    if shell not in SHELLS:
+        raise ValueError(f"unknown shell {shell!r}")
+    command = catkinpy if catkinpy is not None else catkinpy_command()
+    parts = [
+        f"{function.name}() {{\n{_body(function, command)}}}\n" for function in SHELL_FUNCTIONS
+    ]
+    return "".join(parts)
+
+
+def function_names() -> list[str]:
+    return [function.name for function in SHELL_FUNCTIONS]

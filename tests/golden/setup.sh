@@ -1,0 +1,93 @@
+#!/usr/bin/env sh
+# generated from catkinpy/templates/setup.sh.j2
+# Source it (`. /ws/devel/setup.sh`) to use this workspace: its
+# packages are found by rosrun/roslaunch, and the catkin/ROS 1 commands
+# (catkin_make, rosrun, ...) are shell functions calling catkinpy.
+# Sourcing it again changes nothing: each folder is on a path only once.
+
+# Moves (or adds) folder $2 to the front of the colon list in variable $1.
+_catkinpy_prepend() {
+  eval "_catkinpy_rest=\${$1:-}"
+  _catkinpy_new=$2
+  while [ -n "$_catkinpy_rest" ]; do
+    _catkinpy_item=${_catkinpy_rest%%:*}
+    case $_catkinpy_rest in
+      *:*) _catkinpy_rest=${_catkinpy_rest#*:} ;;
+      *) _catkinpy_rest= ;;
+    esac
+    if [ -n "$_catkinpy_item" ] && [ "$_catkinpy_item" != "$2" ]; then
+      _catkinpy_new=$_catkinpy_new:$_catkinpy_item
+    fi
+  done
+  eval "$1=\$_catkinpy_new"
+  export "$1"
+  unset _catkinpy_rest _catkinpy_new _catkinpy_item
+}
+
+CATKINPY_DEVEL=/ws/devel
+export CATKINPY_DEVEL
+_catkinpy_prepend ROS_PACKAGE_PATH /ws/src
+_catkinpy_prepend PATH /b
+unset -f _catkinpy_prepend
+
+catkin_init_workspace() {
+  /venv/bin/catkinpy init_workspace "$@"
+}
+catkin_make() {
+  /venv/bin/catkinpy make "$@"
+}
+catkin_create_pkg() {
+  /venv/bin/catkinpy create_pkg "$@"
+}
+rosrun() {
+  /venv/bin/catkinpy run "$@"
+}
+roslaunch() {
+  /venv/bin/catkinpy launch "$@"
+}
+rosnode() {
+  /venv/bin/catkinpy node "$@"
+}
+rostopic() {
+  /venv/bin/catkinpy topic "$@"
+}
+rosservice() {
+  /venv/bin/catkinpy service "$@"
+}
+rosparam() {
+  /venv/bin/catkinpy param "$@"
+}
+rosmsg() {
+  /venv/bin/catkinpy msg "$@"
+}
+rossrv() {
+  /venv/bin/catkinpy srv "$@"
+}
+rospack() {
+  case "${1:-}" in
+    find) shift; /venv/bin/catkinpy find "$@" ;;
+    list) shift; /venv/bin/catkinpy list "$@" ;;
+    *) echo "rospack: catkinpy provides rospack find, rospack list" >&2; return 2 ;;
+  esac
+}
+roscd() {
+  if [ $# -eq 0 ]; then
+    if [ -n "${CATKINPY_DEVEL:-}" ]; then
+      cd "$CATKINPY_DEVEL"
+      return
+    fi
+    echo "roscd: no workspace sourced; source WS/devel/setup.sh first or give a package" >&2
+    return 1
+  fi
+  local _catkinpy_pkg _catkinpy_dir
+  _catkinpy_pkg=${1%%/*}
+  _catkinpy_dir=$(/venv/bin/catkinpy find "$_catkinpy_pkg") || return 1
+  cd "$_catkinpy_dir${1#"$_catkinpy_pkg"}"
+}
+rqt_graph() {
+  /venv/bin/catkinpy graph "$@"
+}
+roscore() {
+  echo "roscore: nothing to start: ROS 2 nodes find each other without a master"
+  return 0
+}

@@ -1,0 +1,143 @@
+"""Sourcing devel/setup.sh|bash|zsh in real shells (dash, bash, zsh): paths
+set once however often it is sourced, and the ROS 1 command names defined
+as functions calling catkinpy (here a stand-in that prints its arguments)."""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+from pathlib import Path
+
+import pytest
+
+from catkinpy.shell_functions import function_names
+from catkinpy.workspace import devel_space
+from catkinpy.workspace.devel_space import DevelSettings
+from catkinpy.workspace.model import Workspace
+
+SHELLS = ["sh", "bash", "zsh"]
+
+
+def _shell(name: str) -> str:
+    path = shutil.which(name)
+    if path is None:
+        pytest.skip(f"{name} is not installed")
+    return path
+
+
+@pytest.fixture
+def ws(tmp_path: Path) -> Path:
+    """A workspace whose devel space calls a fake `catkinpy` printing its
+    arguments (and, for `find`, a folder)."""
+    root = tmp_path / "ws"
+    (root / "src").mkdir(parents=True)
+    bin_dir = tmp_path / "venv bin"
+    bin_dir.mkdir()
+    fake = bin_dir / "catkinpy"
+    fake.write_text(
+        "#!/bin/sh\n"
+        'if [ "$1" = find ]; then echo "' + str(tmp_path) + '/found/$2"; exit 0; fi\n'
+        'echo "catkinpy: $*"\n'
+    )
+    fake.chmod(0o755)
+    (tmp_path / "found" / "tutorial_pkg" / "launch").mkdir(parents=True)
+    settings = DevelSettings("/venv/bin/python", f"'{fake}'", str(bin_dir))
+    devel_space.write_setup_files(Workspace(root), settings)
+    return root
+
+
+def _run(shell: str, script: str, cwd: Path, env_path: str = "/usr/bin:/bin") -> str:
+    env = {"PATH": env_path, "HOME": str(cwd), "ROS_PACKAGE_PATH": "/other/src"}
+    done = subprocess.run(
+        [_shell(shell), "-c", script], capture_output=True, text=True, cwd=cwd, env=env
+    )
+    assert done.returncode == 0, done.stderr
+    return done.stdout
+
+
+def _setup_file(shell: str) -> str:
+    return {"sh": "setup.sh", "bash": "setup.bash", "zsh": "setup.zsh"}[shell]
+
+
+@pytest.mark.parametrize("shell", SHELLS)
+def test_sourcing_twice_does_not_grow_paths(shell: str, ws: Path) -> None:
+    setup = ws / "devel" / _setup_file(shell)
+    script = f'. "{setup}"; a=$PATH; b=$ROS_PACKAGE_PATH; . "{setup}"; ' + (
+        'echo "$PATH"; echo "$ROS_PACKAGE_PATH"; echo "$CATKINPY_DEVEL"; '
+        '[ "$a" = "$PATH" ] && [ "$b" = "$ROS_PACKAGE_PATH" ] && echo same'
+    )
+    lines = _run(shell, script, ws.parent).splitlines()
+    bin_dir = str(ws.parent / "venv bin")
+    assert lines == [f"{bin_dir}:/usr/bin:/bin", f"{ws}/src:/other/src", f"{ws}/devel", "same"]
+
+
+@pytest.mark.parametrize("shell", SHELLS)
+def test_sourcing_moves_entries_to_front(shell: str, ws: Path) -> None:
+    setup = ws / "devel" / _setup_file(shell)
+    bin_dir = str(ws.parent / "venv bin")
+    script = (
+        f'ROS_PACKAGE_PATH="/a:{ws}/src:/b"; . "{setup}"; '
+        'echo "$ROS_PACKAGE_PATH"; echo "$PATH"'
+    )
+    lines = _run(shell, script, ws.parent, env_path=f"/usr/bin:{bin_dir}:/bin").splitlines()
+    assert lines == [f"{ws}/src:/a:/b", f"{bin_dir}:/usr/bin:/bin"]
+
+
+@pytest.mark.parametrize("shell", SHELLS)
+def test_functions_call_catkinpy(shell: str, ws: Path) -> None:
+    setup = ws / "devel" / _setup_file(shell)
+    script = (
+        f'. "{setup}"; catkin_make -j2; rosrun tutorial_pkg tutorial_pkg_node "a b" _p:=1; '
+        "rosmsg show sensor_msgs/Image; rqt_graph; catkin_init_workspace; "
+        "catkin_create_pkg tutorial_pkg std_msgs; rospack list; roscore; echo roscore=$?"
+    )
+    assert _run(shell, script, ws.parent).splitlines() == [
+        "catkinpy: make -j2",
+        "catkinpy: run tutorial_pkg tutorial_pkg_node a b _p:=1",
+        "catkinpy: msg show sensor_msgs/Image",
+        "catkinpy: graph",
+        "catkinpy: init_workspace",
+        "catkinpy: create_pkg tutorial_pkg std_msgs",
+        "catkinpy: list",
+        "roscore: nothing to start: ROS 2 nodes find each other without a master",
+        "roscore=0",
+    ]
+
+
+@pytest.mark.parametrize("shell", SHELLS)
+def test_every_function_is_defined(shell: str, ws: Path) -> None:
+    setup = ws / "devel" / _setup_file(shell)
+    checks = "; ".join(
+        f"command -v {name} >/dev/null || echo missing {name}" for name in function_names()
+    )
+    assert _run(shell, f'. "{setup}"; {checks}; echo done', ws.parent) == "done\n"
+
+
+@pytest.mark.parametrize("shell", SHELLS)
+def test_roscd_changes_folder(shell: str, ws: Path) -> None:
+    setup = ws / "devel" / _setup_file(shell)
+    script = f'. "{setup}"; roscd tutorial_pkg/launch && pwd; roscd && pwd'
+    found = ws.parent / "found" / "tutorial_pkg" / "launch"
+    assert _run(shell, script, ws.parent).splitlines() == [str(found), str(ws / "devel")]
+
+
+@pytest.mark.parametrize("shell", SHELLS)
+def test_rospack_unknown_subcommand_fails(shell: str, ws: Path) -> None:
+    setup = ws / "devel" / _setup_file(shell)
+    done = subprocess.run(
+        [_shell(shell), "-c", f'. "{setup}"; rospack depends x'],
+        capture_output=True, text=True, env={"PATH": "/usr/bin:/bin"},
+    )
+    assert done.returncode == 2
+    assert "rospack: catkinpy provides rospack find, rospack list" in done.stderr
+
+
+def test_setup_bash_found_from_another_folder(ws: Path) -> None:
+    """setup.bash finds its setup.sh next to itself, whatever the cwd."""
+    out = _run("bash", f'cd /; source "{ws}/devel/setup.bash"; echo "$CATKINPY_DEVEL"', ws)
+    assert out == f"{ws}/devel\n"
+
+
+def test_setup_zsh_found_from_another_folder(ws: Path) -> None:
+    out = _run("zsh", f'cd /; source "{ws}/devel/setup.zsh"; echo "$CATKINPY_DEVEL"', ws)
+    assert out == f"{ws}/devel\n"
