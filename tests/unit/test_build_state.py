@@ -1,0 +1,86 @@
+"""Fingerprints and the saved state that make an unchanged package a no-op."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+from catkinpy.workspace.build_state import (
+    STATE_NAME,
+    BuildState,
+    environment_fingerprint,
+    load_state,
+    package_fingerprint,
+    save_state,
+)
+
+
+def _package(tmp_path: Path) -> Path:
+    folder = tmp_path / "src" / "p"
+    (folder / "src").mkdir(parents=True)
+    (folder / "package.xml").write_text("<package/>")
+    (folder / "CMakeLists.txt").write_text("project(p)\n")
+    (folder / "src" / "node.py").write_text("x = 1\n")
+    return folder
+
+
+def test_fingerprint_is_stable(tmp_path: Path) -> None:
+    folder = _package(tmp_path)
+    assert package_fingerprint(folder) == package_fingerprint(folder)
+
+
+def test_fingerprint_follows_manifest_files(tmp_path: Path) -> None:
+    folder = _package(tmp_path)
+    before = package_fingerprint(folder)
+    (folder / "CMakeLists.txt").write_text("project(p)\nadd_executable(n src/node.py)\n")
+    after_cmake = package_fingerprint(folder)
+    (folder / "package.xml").write_text("<package format='2'/>")
+    assert len({before, after_cmake, package_fingerprint(folder)}) == 3
+
+
+def test_fingerprint_follows_python_sources(tmp_path: Path) -> None:
+    folder = _package(tmp_path)
+    before = package_fingerprint(folder)
+    node = folder / "src" / "node.py"
+    info = node.stat()
+    os.utime(node, ns=(info.st_atime_ns, info.st_mtime_ns + 1_000_000))
+    touched = package_fingerprint(folder)
+    (folder / "scripts").mkdir()
+    (folder / "scripts" / "other.py").write_text("")
+    assert len({before, touched, package_fingerprint(folder)}) == 3
+
+
+def test_fingerprint_ignores_other_files(tmp_path: Path) -> None:
+    folder = _package(tmp_path)
+    before = package_fingerprint(folder)
+    (folder / "README.md").write_text("notes")
+    (folder / "src" / "__pycache__").mkdir()
+    (folder / "src" / "__pycache__" / "x.py").write_text("")
+    assert package_fingerprint(folder) == before
+
+
+def test_state_round_trip(tmp_path: Path) -> None:
+    state = BuildState("env", {"a": "1", "b": "2"})
+    save_state(tmp_path, state)
+    assert load_state(tmp_path) == state
+    assert load_state(tmp_path).is_unchanged("env", "a", "1")
+    assert not load_state(tmp_path).is_unchanged("other env", "a", "1")
+    assert not load_state(tmp_path).is_unchanged("env", "a", "2")
+
+
+def test_unreadable_state_means_full_build(tmp_path: Path) -> None:
+    assert load_state(tmp_path) == BuildState()
+    for text in ("{not json", "[]", '{"format": 99, "environment": "e", "packages": {}}'):
+        (tmp_path / STATE_NAME).write_text(text)
+        assert load_state(tmp_path) == BuildState()
+
+
+def test_environment_follows_packages_and_templates(tmp_path: Path) -> None:
+    template = tmp_path / "t.j2"
+    template.write_text("a")
+    base = environment_fingerprint(tmp_path, ["py"], [template], ["a=/x"])
+    assert base == environment_fingerprint(tmp_path, ["py"], [template], ["a=/x"])
+    assert base != environment_fingerprint(tmp_path, ["py"], [template], ["a=/x", "b=/y"])
+    assert base != environment_fingerprint(tmp_path, ["py2"], [template], ["a=/x"])
+    template.write_text("b")
+    assert base != environment_fingerprint(tmp_path, ["py"], [template], ["a=/x"])
