@@ -36,6 +36,8 @@ from catkinpy.ros.process import PROFILE_VARS, node_environment  # noqa: E402
 BENCH_DOMAIN = "101"
 SLOW_S = 1.0
 SELF = str(Path(__file__).resolve())
+# `--profile PATH`: measure another profile than the shipped one (tuning).
+_profile_override: list[str] = []
 
 
 # --- child roles (they import rclpy; the parent never does) -----------------
@@ -138,6 +140,8 @@ def _env(with_profile: bool, discovery_range: str) -> dict[str, str]:
     base["ROS_DOMAIN_ID"] = BENCH_DOMAIN
     base["ROS_AUTOMATIC_DISCOVERY_RANGE"] = discovery_range
     env = node_environment(base)
+    if with_profile and _profile_override:
+        env["FASTRTPS_DEFAULT_PROFILES_FILE"] = _profile_override[0]
     if not with_profile:
         for var in PROFILE_VARS:
             env.pop(var, None)
@@ -248,14 +252,15 @@ def run(tries: int = 20, frames: int = 150) -> dict[str, Any]:
                 f" failed {result['failures']}",
                 flush=True,
             )
-    for with_profile in (False, True):
+    for with_profile in (False, True) if frames else ():
         label = f"latency 640x480 rgb8 30Hz {'profile' if with_profile else 'default'}"
         result = measure_latency(with_profile, frames)
         figures[label] = result
         print(f"{label:36} {_fmt(result, 1.0, 'ms')} ({int(result['frames'])} frames)", flush=True)
-    base = figures["latency 640x480 rgb8 30Hz default"]["median"]
-    tuned = figures["latency 640x480 rgb8 30Hz profile"]["median"]
-    print(f"latency median ratio default/profile: {base / tuned:.1f}x", flush=True)
+    if frames:
+        base = figures["latency 640x480 rgb8 30Hz default"]["median"]
+        tuned = figures["latency 640x480 rgb8 30Hz profile"]["median"]
+        print(f"latency median ratio default/profile: {base / tuned:.1f}x", flush=True)
     return figures
 
 
@@ -264,7 +269,11 @@ def main(argv: Sequence[str]) -> int:
     parser.add_argument("--role", nargs="+")
     parser.add_argument("--tries", type=int, default=20)
     parser.add_argument("--frames", type=int, default=150)
+    parser.add_argument("--profile", help="a Fast DDS profile to compare instead of catkinpy's")
+    parser.add_argument("--discovery-only", action="store_true")
     options = parser.parse_args(argv)
+    if options.profile:
+        _profile_override.append(str(Path(options.profile).resolve()))
     if options.role:
         role, *rest = options.role
         if role == "publisher":
@@ -274,7 +283,7 @@ def main(argv: Sequence[str]) -> int:
         elif role == "latency":
             _role_latency(int(rest[0]))
         return 0
-    run(options.tries, options.frames)
+    run(options.tries, 0 if options.discovery_only else options.frames)
     return 0
 
 

@@ -55,6 +55,7 @@ COMMAND_MODULES: list[str] = [
     "workspace_cmds",
     "make_cmd",
     "shell_cmds",
+    "run_cmd",
 ]
 
 

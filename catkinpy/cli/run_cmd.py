@@ -1,0 +1,66 @@
+"""`catkinpy run PKG EXECUTABLE [ARGS ...]` (rosrun).
+
+The node replaces the catkinpy process (os.execve): Ctrl-C and SIGTERM go
+straight to it, its exit status is ours and no orphan can be left behind.
+Nothing heavy is imported first (no rclpy), so the node starts as fast as
+`python node.py` would.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+
+import typer
+
+HELP = (
+    "Run an executable of a package (mirrors rosrun).\n\n"
+    "ROS 1 argument forms are translated: _param:=value sets a private parameter, "
+    "__name:=NAME renames the node, __ns:=/NS sets its namespace, from:=to remaps; "
+    "--ros-args ... is passed through as is.\n\n"
+    "Example: catkinpy run tutorial_pkg tutorial_pkg_node _print_brightness:=true"
+)
+
+
+def run_node(package_name: str, executable: str, args: list[str]) -> None:
+    """Find the node and exec it; returns only by raising CatkinpyError."""
+    from catkinpy.ros.names import translate_ros1_args_with_notes
+    from catkinpy.ros.process import node_environment, python_executable
+    from catkinpy.workspace.index import find_package
+    from catkinpy.workspace.node_lookup import find_node
+
+    package = find_package(package_name)
+    target = find_node(package, executable)
+    translation = translate_ros1_args_with_notes(args)
+    for note in translation.notes:
+        typer.echo(f"catkinpy run: note: {note}", err=True)
+    env = node_environment()
+    if target.python:
+        program = python_executable()
+        argv = [program, str(target.path), *translation.args]
+    else:
+        program = str(target.path)
+        argv = [program, *translation.args]
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os.execve(program, argv, env)
+
+
+def register(app: typer.Typer) -> None:
+    @app.command(
+        "run",
+        help=HELP,
+        context_settings={
+            "ignore_unknown_options": True,
+            # Everything after PKG EXECUTABLE is the node's, even --help.
+            "allow_interspersed_args": False,
+        },
+    )
+    def run_command(
+        package: str = typer.Argument(..., metavar="PKG", help="The package."),
+        executable: str = typer.Argument(..., metavar="EXECUTABLE", help="Its executable."),
+        args: list[str] | None = typer.Argument(  # noqa: B008
+            None, metavar="ARGS", help="Arguments for the node, ROS 1 or ROS 2 forms."
+        ),
+    ) -> None:
+        run_node(package, executable, list(args or []))

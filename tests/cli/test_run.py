@@ -1,0 +1,200 @@
+"""`catkinpy run PKG EXE [ARGS]`: lookup, errors, argument translation, exec.
+
+Error paths run in-process (`run(argv)`, they never exec); paths that exec
+run catkinpy as a subprocess. The nodes here are plain scripts (no rclpy):
+what is tested is what catkinpy hands them. tests/integration/test_run_node.py
+runs real ROS nodes.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from catkinpy.cli.app import run
+
+CATKINPY = [sys.executable, "-m", "catkinpy"]
+PROFILE_VARS = ("FASTRTPS_DEFAULT_PROFILES_FILE", "FASTDDS_DEFAULT_PROFILES_FILE")
+
+PACKAGE_XML = """<?xml version="1.0"?>
+<package format="2">
+  <name>{name}</name>
+  <version>0.1.0</version>
+  <description>The {name} package</description>
+  <maintainer email="learner@example.com">Learner</maintainer>
+  <license>BSD</license>
+  <buildtool_depend>catkin</buildtool_depend>
+</package>
+"""
+
+CMAKE_LISTS = """cmake_minimum_required(VERSION 3.0.2)
+project(demo_pkg)
+
+add_executable(${PROJECT_NAME}_echo src/echo_args.py)
+# add_executable(${PROJECT_NAME}_node src/demo_pkg_node.py)
+add_executable(missing_node src/missing.py)
+"""
+
+# Prints what the node received, then exits with the status given as `exit=N`.
+ECHO_NODE = """import json, os, sys
+print(json.dumps({"argv": sys.argv[1:],
+                  "profile": os.environ.get("FASTRTPS_DEFAULT_PROFILES_FILE"),
+                  "bootstrap": os.environ.get("_ROS_WHEELS_BOOTSTRAP_COMPLETE"),
+                  "t": __import__("time").time()}), flush=True)
+codes = [a[5:] for a in sys.argv if a.startswith("exit=")]
+sys.exit(int(codes[0]) if codes else 0)
+"""
+
+
+@pytest.fixture
+def workspace(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Path:
+    ws = tmp_path / "ws"
+    pkg = ws / "src" / "demo_pkg"
+    (pkg / "src").mkdir(parents=True)
+    (ws / "src" / "CMakeLists.txt").write_text("# toplevel\n", encoding="utf-8")
+    (pkg / "package.xml").write_text(PACKAGE_XML.format(name="demo_pkg"), encoding="utf-8")
+    (pkg / "CMakeLists.txt").write_text(CMAKE_LISTS, encoding="utf-8")
+    (pkg / "src" / "echo_args.py").write_text(ECHO_NODE, encoding="utf-8")
+    scripts = pkg / "scripts"
+    scripts.mkdir()
+    shell = scripts / "hello.sh"
+    shell.write_text('#!/bin/sh\necho "shell got: $*"\n', encoding="utf-8")
+    shell.chmod(0o755)
+    plain = scripts / "notes.txt"
+    plain.write_text("not a program\n", encoding="utf-8")
+    undeclared = scripts / "tool.py"
+    undeclared.write_text(ECHO_NODE, encoding="utf-8")
+    monkeypatch.chdir(ws)
+    for key in ("ROS_PACKAGE_PATH", "CATKINPY_WORKSPACES", *PROFILE_VARS):
+        monkeypatch.delenv(key, raising=False)
+    return ws
+
+
+def _run_sub(
+    ws: Path, *args: str, env: dict[str, str] | None = None
+) -> subprocess.CompletedProcess[str]:
+    return subprocess.run(
+        [*CATKINPY, "run", *args], cwd=ws, capture_output=True, text=True, timeout=30,
+        env=env if env is not None else dict(os.environ),
+    )
+
+
+def test_unknown_package(workspace: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    assert run(["run", "demo_pkk", "x"]) == 1
+    out, err = capsys.readouterr()
+    assert out == ""
+    assert err.startswith("catkinpy run: error: ")
+    assert "demo_pkk" in err
+    assert "demo_pkg" in err  # the close match
+    assert "Traceback" not in err
+
+
+def test_commented_executable_names_the_line(
+    workspace: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    assert run(["run", "demo_pkg", "demo_pkg_node"]) == 1
+    out, err = capsys.readouterr()
+    assert out == ""
+    cmake = workspace / "src" / "demo_pkg" / "CMakeLists.txt"
+    assert f"{cmake}:5" in err
+    hint = [line for line in err.splitlines() if line.startswith("hint: ")]
+    assert hint and "uncomment line 5" in hint[0] and "catkinpy make" in hint[0]
+
+
+def test_unknown_executable_lists_available(
+    workspace: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    assert run(["run", "demo_pkg", "nope"]) == 1
+    _, err = capsys.readouterr()
+    assert "no executable 'nope'" in err
+    available = next(line for line in err.splitlines() if "available:" in line)
+    assert "demo_pkg_echo" in available and "hello.sh" in available
+    assert "notes.txt" not in available
+
+
+def test_declared_source_missing(workspace: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    assert run(["run", "demo_pkg", "missing_node"]) == 1
+    _, err = capsys.readouterr()
+    assert "src/missing.py does not exist" in err
+    assert "CMakeLists.txt:6" in err
+
+
+def test_file_neither_executable_nor_python(
+    workspace: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    assert run(["run", "demo_pkg", "notes.txt"]) == 1
+    _, err = capsys.readouterr()
+    assert "neither executable nor a Python source" in err
+    assert "chmod +x" in err
+
+
+def test_help_has_example(capsys: pytest.CaptureFixture[str]) -> None:
+    assert run(["run", "--help"]) == 0
+    out, _ = capsys.readouterr()
+    assert "Example: catkinpy run" in out
+
+
+def test_missing_arguments_is_usage_error(capsys: pytest.CaptureFixture[str]) -> None:
+    assert run(["run", "demo_pkg"]) == 2
+
+
+def test_node_gets_translated_args_env_and_exit_code(workspace: Path) -> None:
+    result = _run_sub(
+        workspace, "demo_pkg", "demo_pkg_echo", "file.txt", "_rate:=30", "__name:=renamed",
+        "image:=/camera/rgb/image_raw", "exit=3",
+    )
+    assert result.returncode == 3, result.stderr
+    got = json.loads(result.stdout)
+    assert got["argv"] == [
+        "file.txt", "exit=3", "--ros-args", "-p", "rate:=30", "-r", "__node:=renamed",
+        "-r", "image:=/camera/rgb/image_raw",
+    ]
+    assert got["profile"].endswith("fastdds_profile.xml")
+    assert got["bootstrap"] == "1"
+
+
+def test_native_ros_args_and_help_reach_the_node(workspace: Path) -> None:
+    result = _run_sub(workspace, "demo_pkg", "demo_pkg_echo", "--help", "--ros-args", "-p", "x:=1")
+    assert result.returncode == 0, result.stderr
+    assert json.loads(result.stdout)["argv"] == ["--help", "--ros-args", "-p", "x:=1"]
+
+
+def test_user_profile_is_kept(workspace: Path) -> None:
+    env = dict(os.environ, FASTRTPS_DEFAULT_PROFILES_FILE="/tmp/mine.xml")
+    result = _run_sub(workspace, "demo_pkg", "demo_pkg_echo", env=env)
+    assert json.loads(result.stdout)["profile"] == "/tmp/mine.xml"
+
+
+def test_undeclared_python_file_and_shell_script(workspace: Path) -> None:
+    python = _run_sub(workspace, "demo_pkg", "tool.py", "a")
+    assert python.returncode == 0, python.stderr
+    assert json.loads(python.stdout)["argv"] == ["a"]
+    shell = _run_sub(workspace, "demo_pkg", "hello.sh", "x", "_p:=1")
+    assert shell.returncode == 0, shell.stderr
+    assert shell.stdout == "shell got: x --ros-args -p p:=1\n"
+
+
+def test_dropped_ros1_key_is_noted(workspace: Path) -> None:
+    result = _run_sub(workspace, "demo_pkg", "demo_pkg_echo", "__master:=http://h:11311")
+    assert result.returncode == 0
+    assert json.loads(result.stdout)["argv"] == []
+    assert "catkinpy run: note: __master:=http://h:11311" in result.stderr
+
+
+def test_start_is_fast_and_imports_no_rclpy(workspace: Path) -> None:
+    env = dict(os.environ, PYTHONPROFILEIMPORTTIME="1")
+    start = time.time()
+    result = _run_sub(workspace, "demo_pkg", "demo_pkg_echo", env=env)
+    assert result.returncode == 0, result.stderr
+    first_line_at = json.loads(result.stdout)["t"]
+    imported = {line.rsplit("|", 1)[-1].strip() for line in result.stderr.splitlines()}
+    assert "typer" in imported  # the catkinpy process is in the import log
+    assert not any(name.split(".")[0] in ("rclpy", "yaml", "jinja2", "lxml") for name in imported)
+    # Generous bound for a loaded 2-core machine; typically ~0.25 s.
+    assert first_line_at - start < 2.0
