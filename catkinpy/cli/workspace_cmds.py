@@ -16,7 +16,7 @@ from catkinpy.stages import DEFAULT_STAGE, STAGES
 def init_workspace(
     directory: Path | None = typer.Argument(  # noqa: B008 (typer's declaration style)
         None,
-        metavar="[DIR]",
+        metavar="DIR",
         help="The src/ folder of the workspace (default: the current folder).",
         show_default=False,
     ),
@@ -26,7 +26,7 @@ def init_workspace(
 
     Already initialised: says so and changes nothing.
 
-    Example: mkdir -p ~/ros_workspace/src && cd ~/ros_workspace/src && catkinpy init_workspace
+    Example: cd ~/ros_workspace/src && catkinpy init_workspace
     """
     from catkinpy.workspace.init import init_workspace as init
 
@@ -49,26 +49,42 @@ _STAGE_HELP = (
 
 def create_pkg(
     name: str = typer.Argument(..., metavar="NAME", help="The name for the package."),
-    dependencies: list[str] | None = typer.Argument(  # noqa: B008
+    deps: list[str] | None = typer.Argument(  # noqa: B008
         None,
-        metavar="[DEPS]...",
+        metavar="DEPS",
         help="Packages the new package depends on (roscpp and rospy become rclpy).",
         show_default=False,
     ),
     version: str | None = typer.Option(
-        None, "-V", "--pkg_version", "--pkg-version", help="Initial version X.Y.Z (0.0.0)."
+        None,
+        "-V",
+        "--pkg_version",
+        "--pkg-version",
+        metavar="VER",
+        help="Initial version X.Y.Z (default: 0.0.0).",
     ),
-    description: str | None = typer.Option(None, "-D", "--description", help="Description."),
+    description: str | None = typer.Option(
+        None, "-D", "--description", metavar="DESC", help="Description."
+    ),
     licenses: list[str] | None = typer.Option(  # noqa: B008
-        None, "-l", "--license", help="License (BSD, MIT, ...; TODO); may be repeated."
+        None,
+        "-l",
+        "--license",
+        metavar="LICENSE",
+        help="License (BSD, MIT, ...; default: TODO); may be repeated.",
     ),
     authors: list[str] | None = typer.Option(  # noqa: B008
-        None, "-a", "--author", help="An author, 'Name' or 'Name <email>'; may be repeated."
+        None,
+        "-a",
+        "--author",
+        metavar="AUTHOR",
+        help="An author, 'Name' or 'Name <email>'; may be repeated.",
     ),
     maintainers: list[str] | None = typer.Option(  # noqa: B008
         None,
         "-m",
         "--maintainer",
+        metavar="MAINTAINER",
         help="A maintainer, 'Name' or 'Name <email>'; may be repeated "
         "(default: git config user.name/user.email).",
     ),
@@ -90,7 +106,7 @@ def create_pkg(
 
     request = PackageRequest(
         name=name,
-        dependencies=tuple(dependencies or ()),
+        dependencies=tuple(deps or ()),
         version=version,
         description=description,
         licenses=tuple(licenses or ()),

@@ -8,10 +8,9 @@ write never leaves a half-created package behind.
 from __future__ import annotations
 
 import os
-import re
 import secrets
 import shutil
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -21,24 +20,18 @@ from catkinpy.errors import PackageError, UsageError
 from catkinpy.stages import DEFAULT_STAGE, STAGES, node_template
 from catkinpy.templating import render
 from catkinpy.workspace.model import Person
+from catkinpy.workspace.naming import (
+    NODE_NAME_RE,
+    check_package_name,
+    check_version,
+    suggest_package_name,
+)
+from catkinpy.workspace.package_deps import package_dependencies, ros_imports
 from catkinpy.workspace.people import default_person, parse_person
 
-# REP 144: lower case letters, digits and underscores, starting with a letter.
-PACKAGE_NAME_RE = re.compile(r"^[a-z][a-z0-9_]*$")
-PACKAGE_NAME_RULE = (
-    "REP 144 names are lower case letters, digits and underscores, starting with a letter"
-)
-NODE_NAME_RE = re.compile(r"^[A-Za-z][A-Za-z0-9_]*$")
-VERSION_RE = re.compile(r"^(0|[1-9][0-9]*)\.(0|[1-9][0-9]*)\.(0|[1-9][0-9]*)$")
 PROJECT_NAME = "${PROJECT_NAME}"
 DEFAULT_LICENSE = "TODO"
 DEFAULT_VERSION = "0.0.0"
-# ROS 1 client libraries the tutorial names; catkinpy nodes use rclpy instead.
-ROS1_CLIENT_LIBRARIES: Mapping[str, str] = {
-    "roscpp": "ROS 1's C++ client library",
-    "rospy": "ROS 1's Python client library",
-}
-ROS2_CLIENT_LIBRARY = "rclpy"
 
 
 @dataclass(frozen=True)
@@ -85,70 +78,6 @@ class CreateResult:
     executable: str | None
 
 
-def suggest_package_name(name: str) -> str:
-    """A REP 144 name close to `name`: `Tutorial-Pkg` and `TutorialPkg` give
-    `tutorial_pkg`."""
-    snake = re.sub(r"(?<=[a-z0-9])(?=[A-Z])", "_", name.strip()).lower()
-    snake = re.sub(r"[^a-z0-9]+", "_", snake).strip("_")
-    snake = re.sub(r"^[0-9_]+", "", snake)
-    return snake or "my_package"
-
-
-def check_package_name(name: str, what: str = "package name") -> None:
-    if not PACKAGE_NAME_RE.match(name):
-        raise PackageError(
-            f'"{name}" is not a valid {what}: {PACKAGE_NAME_RULE}',
-            hint=f'use "{suggest_package_name(name)}" instead',
-        )
-
-
-def _check_version(version: str) -> None:
-    if not VERSION_RE.match(version):
-        raise PackageError(
-            f'version "{version}" is not of the form X.Y.Z (three whole numbers, '
-            "no leading zeros)",
-            hint="e.g. -V 0.1.0",
-        )
-
-
-def _dependencies(name: str, given: Sequence[str]) -> tuple[list[str], list[str]]:
-    """The package's dependencies (sorted, no repeats, ROS 1 client libraries
-    replaced by rclpy) and the notes saying so."""
-    deps: set[str] = set()
-    notes: list[str] = []
-    bad: list[str] = []
-    for raw in given:
-        dep = raw.strip()
-        if dep in ROS1_CLIENT_LIBRARIES:
-            note = (
-                f"note: {dep} is {ROS1_CLIENT_LIBRARIES[dep]}; catkinpy nodes are Python on "
-                f"ROS 2, so {name} depends on {ROS2_CLIENT_LIBRARY} instead"
-            )
-            if note not in notes:
-                notes.append(note)
-            dep = ROS2_CLIENT_LIBRARY
-        if dep == "catkin":  # always there as the buildtool_depend, as in catkin
-            continue
-        if not PACKAGE_NAME_RE.match(dep):
-            bad.append(dep)
-            continue
-        if dep == name:
-            raise PackageError(
-                f'package "{name}" cannot depend on itself',
-                hint=f"remove {name} from the dependencies",
-            )
-        deps.add(dep)
-    if bad:
-        names = ", ".join(f'"{dep}"' for dep in bad)
-        fixed = ", ".join(f'"{suggest_package_name(dep)}"' for dep in bad)
-        plural = "names" if len(bad) > 1 else "name"
-        raise PackageError(
-            f"invalid dependency {plural} {names}: {PACKAGE_NAME_RULE}",
-            hint=f"use {fixed} instead",
-        )
-    return sorted(deps), notes
-
-
 def _node_name(package: str, node: str) -> str:
     node = node.strip().removesuffix(".py")
     if node.startswith(PROJECT_NAME):
@@ -185,12 +114,24 @@ def plan_package(request: PackageRequest, fallback: Callable[[], Person]) -> Pac
     name = request.name.strip()
     check_package_name(name)
     version = DEFAULT_VERSION if request.version is None else request.version.strip()
-    _check_version(version)
+    check_version(version)
     if request.stage is not None and request.node is None:
         raise UsageError("--stage needs --node NODE", hint=f"e.g. --node {name}_node --stage basic")
     stage = _stage(request.stage) if request.node is not None else None
-    deps, notes = _dependencies(name, request.dependencies)
+    deps, notes = package_dependencies(name, request.dependencies)
     node = _node_name(name, request.node) if request.node is not None else None
+    node_source = None
+    if node is not None and stage is not None:
+        node_source = _render_node(stage, name)
+        # The node must be able to import what it imports: make checks the
+        # dependencies of package.xml, so list them there.
+        missing = [dep for dep in ros_imports(node_source) if dep not in deps]
+        if missing:
+            notes.append(
+                f"note: the {stage} node imports {', '.join(missing)}; "
+                f"added to the dependencies of {name}"
+            )
+            deps = sorted({*deps, *missing})
 
     licenses = [text.strip() for text in request.licenses] or [DEFAULT_LICENSE]
     if any(not text for text in licenses):
@@ -248,8 +189,8 @@ def plan_package(request: PackageRequest, fallback: Callable[[], Person]) -> Pac
             False,
         )
     )
-    if node is not None and stage is not None:
-        files.append((f"src/{node}.py", _render_node(stage, name), True))
+    if node is not None and node_source is not None:
+        files.append((f"src/{node}.py", node_source, True))
     return PackagePlan(
         name=name,
         dependencies=tuple(deps),

@@ -1,0 +1,42 @@
+"""Names and versions of packages and nodes: REP 144 package names (with a
+suggested fix for a bad one), node names, X.Y.Z versions."""
+
+from __future__ import annotations
+
+import re
+
+from catkinpy.errors import PackageError
+
+# REP 144: lower case letters, digits and underscores, starting with a letter.
+PACKAGE_NAME_RE = re.compile(r"^[a-z][a-z0-9_]*$")
+PACKAGE_NAME_RULE = (
+    "REP 144 names are lower case letters, digits and underscores, starting with a letter"
+)
+NODE_NAME_RE = re.compile(r"^[A-Za-z][A-Za-z0-9_]*$")
+VERSION_RE = re.compile(r"^(0|[1-9][0-9]*)\.(0|[1-9][0-9]*)\.(0|[1-9][0-9]*)$")
+
+
+def suggest_package_name(name: str) -> str:
+    """A REP 144 name close to `name`: `Tutorial-Pkg` and `TutorialPkg` give
+    `tutorial_pkg`."""
+    snake = re.sub(r"(?<=[a-z0-9])(?=[A-Z])", "_", name.strip()).lower()
+    snake = re.sub(r"[^a-z0-9]+", "_", snake).strip("_")
+    snake = re.sub(r"^[0-9_]+", "", snake)
+    return snake or "my_package"
+
+
+def check_package_name(name: str, what: str = "package name") -> None:
+    if not PACKAGE_NAME_RE.match(name):
+        raise PackageError(
+            f'"{name}" is not a valid {what}: {PACKAGE_NAME_RULE}',
+            hint=f'use "{suggest_package_name(name)}" instead',
+        )
+
+
+def check_version(version: str) -> None:
+    if not VERSION_RE.match(version):
+        raise PackageError(
+            f'version "{version}" is not of the form X.Y.Z (three whole numbers, '
+            "no leading zeros)",
+            hint="e.g. -V 0.1.0",
+        )
