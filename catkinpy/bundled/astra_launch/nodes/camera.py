@@ -1,0 +1,133 @@
+#!/usr/bin/env python3
+"""astra_launch's `camera`: a simulated Orbbec Astra RGB camera.
+
+Publishes sensor_msgs/Image (rgb8, header stamped, frame_id
+camera_rgb_optical_frame) on the private topic `~/rgb/image_raw`. The node
+is called `camera`, so the topic is /camera/rgb/image_raw, the topic of the
+real Astra driver, both for `catkinpy run astra_launch camera` and for
+astra.launch. Renaming the node (`__name:=front_camera`) moves its topic
+with it (/front_camera/rgb/image_raw), as a namespace moves the real one.
+
+Parameters (all may be set at start, `_rate:=60`, or at runtime with
+`catkinpy param set /camera/brightness 200`):
+  width, height  image size in pixels (640 x 480)
+  rate           frames per second (30.0)
+  pattern        `moving` (default) or `constant`; see camera_frames.py for
+                 the brightness of each frame
+  brightness     0-255, the value of every byte with pattern `constant` (128)
+  folder         play the .png/.jpg images of this folder instead, in name
+                 order, looping, resized to width x height ('')
+  frame_id       header.frame_id (camera_rgb_optical_frame)
+A value that cannot work prints one line on stderr and exits with status 1.
+"""
+
+from catkinpy.bundled import node_support  # noqa: I001 (first: quiet signals while loading)
+
+from dataclasses import replace
+from typing import Any
+
+from rclpy.node import Node
+from sensor_msgs.msg import Image
+
+from catkinpy.bundled.camera_frames import CameraConfig, FrameError, FrameSource
+
+DEFAULT_FRAME_ID = "camera_rgb_optical_frame"
+QUEUE_DEPTH = 10
+
+
+class Camera(Node):
+    def __init__(self) -> None:
+        super().__init__("camera")
+        declare = node_support.declare
+        defaults = CameraConfig()
+        config = CameraConfig(
+            width=declare(self, "width", defaults.width, "image width in pixels"),
+            height=declare(self, "height", defaults.height, "image height in pixels"),
+            pattern=declare(self, "pattern", defaults.pattern, "moving or constant"),
+            brightness=declare(
+                self, "brightness", defaults.brightness, "0-255, every byte (pattern constant)"
+            ),
+            folder=declare(self, "folder", defaults.folder, "folder of .png/.jpg images to play"),
+        )
+        self.rate: float = declare(self, "rate", 30.0, "frames per second")
+        self.frame_id: str = declare(self, "frame_id", DEFAULT_FRAME_ID, "header.frame_id")
+        check_rate(self.rate)
+        self.source = make_source(config)
+        self.count = 0
+        self.problems = node_support.OnceLog(self)
+        self.message = Image()
+        self.publisher = self.create_publisher(Image, "~/rgb/image_raw", QUEUE_DEPTH)
+        self.timer = self.create_timer(1.0 / self.rate, self.publish_frame)
+        node_support.on_parameter_change(
+            self,
+            {
+                "width": int,
+                "height": int,
+                "pattern": str,
+                "brightness": int,
+                "folder": str,
+                "rate": float,
+                "frame_id": str,
+            },
+            self.reconfigure,
+        )
+        node_support.logger(self).info(
+            f"publishing {config.width}x{config.height} rgb8 at {self.rate:g} Hz on "
+            f"{self.publisher.topic_name} ({self.source.description})"
+        )
+
+    def publish_frame(self) -> None:
+        config = self.source.config
+        try:
+            data = self.source.frame(self.count)
+        except FrameError as error:
+            self.problems.warning(f"{error}; frame skipped")
+            self.count += 1
+            return
+        message = self.message
+        message.header.stamp = self.get_clock().now().to_msg()
+        message.header.frame_id = self.frame_id
+        message.height = config.height
+        message.width = config.width
+        message.encoding = "rgb8"
+        message.is_bigendian = 0
+        message.step = config.width * 3
+        message.data = data
+        self.publisher.publish(message)
+        self.count += 1
+
+    def reconfigure(self, changes: dict[str, Any]) -> None:
+        """A runtime parameter change: checked in full before anything changes."""
+        frame_keys = {"width", "height", "pattern", "brightness", "folder"}
+        frame_changes = {key: value for key, value in changes.items() if key in frame_keys}
+        source = self.source
+        if frame_changes:
+            source = make_source(replace(self.source.config, **frame_changes))
+        rate = changes.get("rate", self.rate)
+        check_rate(rate)
+        self.source = source
+        self.frame_id = changes.get("frame_id", self.frame_id)
+        if rate != self.rate:
+            self.rate = rate
+            self.destroy_timer(self.timer)
+            self.timer = self.create_timer(1.0 / rate, self.publish_frame)
+
+
+def check_rate(rate: float) -> None:
+    if not rate > 0 or rate > 1000:
+        raise node_support.NodeConfigError(f"rate must be between 0 and 1000 Hz, got {rate:g}")
+
+
+def make_source(config: CameraConfig) -> FrameSource:
+    try:
+        return FrameSource(config)
+    except FrameError as error:
+        raise node_support.NodeConfigError(str(error)) from None
+
+
+def main() -> None:
+    node_support.run(Camera, "camera")
+
+
+if __name__ == "__main__":
+    main()

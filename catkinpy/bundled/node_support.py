@@ -1,0 +1,152 @@
+"""What every bundled node (camera, image_saver) shares: a quiet end on
+Ctrl-C and SIGTERM at any moment, one clear line for a bad configuration,
+and parameters that accept ROS 1 typing and changes at runtime.
+
+Import this module FIRST in a node file (before rclpy): importing it installs
+signal handlers so that a signal arriving while rclpy and the message
+packages are still loading (a few hundred ms) ends the process with status 0
+instead of a traceback (SIGINT) or death by signal (SIGTERM).
+"""
+
+from __future__ import annotations
+
+import signal
+import sys
+from collections.abc import Callable, Iterable
+from types import FrameType
+from typing import TYPE_CHECKING, Any, NoReturn
+
+if TYPE_CHECKING:
+    from rclpy.node import Node
+    from rclpy.parameter import Parameter
+
+
+class NodeConfigError(Exception):
+    """A parameter or argument the node cannot work with; `run` prints it as
+    one line `<program>: error: <message>` and exits 1."""
+
+
+def _exit_quietly(signum: int, frame: FrameType | None) -> NoReturn:
+    raise SystemExit(0)
+
+
+def install_quiet_signals() -> None:
+    """SIGINT/SIGTERM → SystemExit(0). rclpy.init() later puts its own
+    handlers in front (they shut the context down, then chain to these)."""
+    signal.signal(signal.SIGINT, _exit_quietly)
+    signal.signal(signal.SIGTERM, _exit_quietly)
+
+
+install_quiet_signals()
+
+
+def run(make_node: Callable[[], Node], program: str) -> NoReturn:
+    """Init rclpy with this process's arguments, create the node and spin it
+    until Ctrl-C or SIGTERM (exit 0). A NodeConfigError or bad arguments
+    print one line on stderr and exit 1."""
+    import rclpy
+    from rclpy.executors import ExternalShutdownException
+    from rclpy.utilities import ok, try_shutdown
+
+    code = 0
+    try:
+        rclpy.init(args=sys.argv)
+    except (RuntimeError, ValueError) as error:
+        first_line = (str(error).strip().splitlines() or ["invalid arguments"])[0]
+        first_line = first_line.split(", at /")[0]  # drop rcl's source locations
+        print(f"{program}: error: invalid arguments: {first_line}", file=sys.stderr)
+        sys.exit(1)
+    try:
+        node = make_node()
+        rclpy.spin(node)
+    except NodeConfigError as error:
+        print(f"{program}: error: {error}", file=sys.stderr)
+        code = 1
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    except RuntimeError:
+        # A stop signal while the node is being created fails the creation
+        # with an RCLError ("context is not valid"): that is a quiet end too.
+        if ok():
+            raise
+    finally:
+        try_shutdown()
+    sys.exit(code)
+
+
+def declare(node: Node, name: str, default: Any, description: str) -> Any:
+    """Declare `name` accepting any type, as ROS 1 did (`_rate:=30` is an
+    int for a float parameter) and return its value, converted to the type
+    of `default` (NodeConfigError when that is impossible)."""
+    from catkinpy.ros.param_types import declare_dynamic
+
+    value = declare_dynamic(node, name, default, description)
+    return convert(name, value, type(default))
+
+
+def convert(name: str, value: object, kind: type) -> Any:
+    """`value` as a `kind` (bool, int, float or str), the ROS 1 way."""
+    from catkinpy.ros.param_types import as_bool, as_float, as_int, as_str
+
+    converters: dict[type, Callable[[object, str], Any]] = {
+        bool: as_bool,
+        int: as_int,
+        float: as_float,
+        str: as_str,
+    }
+    try:
+        return converters[kind](value, name)
+    except ValueError as error:
+        raise NodeConfigError(str(error)) from None
+
+
+def on_parameter_change(
+    node: Node,
+    kinds: dict[str, type],
+    apply: Callable[[dict[str, Any]], None],
+) -> None:
+    """Call `apply({name: converted value})` when parameters in `kinds` are
+    set at runtime (`catkinpy param set`). If a value cannot be converted or
+    `apply` raises NodeConfigError, the change is refused with that reason
+    and the node keeps its current settings."""
+    from rcl_interfaces.msg import SetParametersResult
+
+    def callback(parameters: Iterable[Parameter]) -> SetParametersResult:
+        changes: dict[str, Any] = {}
+        try:
+            for parameter in parameters:
+                if parameter.name in kinds:
+                    changes[parameter.name] = convert(
+                        parameter.name, parameter.value, kinds[parameter.name]
+                    )
+            if changes:
+                apply(changes)
+        except NodeConfigError as error:
+            return SetParametersResult(successful=False, reason=str(error))
+        return SetParametersResult(successful=True)
+
+    node.add_on_set_parameters_callback(callback)
+
+
+def logger(node: Node) -> Any:
+    """The node's logger (RcutilsLogger has no type hints in rclpy 7)."""
+    return node.get_logger()  # type: ignore[no-untyped-call]
+
+
+class OnceLog:
+    """Logs each distinct problem once (a folder that stays unwritable should
+    not print a line for every frame)."""
+
+    def __init__(self, node: Node) -> None:
+        self._node = node
+        self._seen: set[str] = set()
+
+    def error(self, message: str) -> None:
+        if message not in self._seen:
+            self._seen.add(message)
+            logger(self._node).error(message)
+
+    def warning(self, message: str) -> None:
+        if message not in self._seen:
+            self._seen.add(message)
+            logger(self._node).warning(message)
