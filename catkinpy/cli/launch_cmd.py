@@ -1,0 +1,141 @@
+"""`catkinpy launch PKG FILE.launch [name:=value ...]` / `catkinpy launch PATH`
+(roslaunch): read a ROS 1 launch file and inspect it in roslaunch's formats.
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+import typer
+
+from catkinpy.errors import LaunchError, UsageError
+
+if TYPE_CHECKING:
+    from catkinpy.launch.plan import LaunchPlan, Node
+
+HELP = (
+    "Read a ROS 1 XML launch file (mirrors roslaunch): PKG FILE.launch finds the file in "
+    "the package, PATH names it directly; name:=value sets the file's <arg>s.\n\n"
+    "--nodes, --args NODE, --dump-params and --files print what roslaunch prints; "
+    "--ros-args prints each node's ROS 2 command line. Nothing is started.\n\n"
+    "Example: catkinpy launch tutorial_pkg tutorial_2.launch use_gazebo:=true --nodes"
+)
+INSPECTIONS = "--nodes/--args/--dump-params/--files/--ros-args"
+
+
+def split_target(words: list[str]) -> tuple[list[str], list[str]]:
+    """(PKG FILE | PATH words, name:=value words), as roslaunch tells them apart."""
+    target = [w for w in words if ":=" not in w]
+    args = [w for w in words if ":=" in w]
+    return target, args
+
+
+def launch_file_path(target: list[str], cwd: Path, env: dict[str, str]) -> Path:
+    """The launch file `target` names: an existing PATH, or PKG FILE.launch
+    found under the package (launch/ first, then anywhere in it)."""
+    if len(target) == 1:
+        path = Path(target[0])
+        if path.is_file():
+            return path
+        raise LaunchError(
+            f"launch file {path} does not exist",
+            hint="give PATH to a .launch file, or PKG FILE.launch",
+        )
+    if len(target) != 2:
+        raise UsageError(
+            "launch: give PKG FILE.launch or PATH (then name:=value args)",
+            hint="e.g. catkinpy launch tutorial_pkg tutorial_pkg_node.launch --nodes",
+        )
+    from catkinpy.workspace.index import find_package
+
+    package_name, file_name = target
+    package = find_package(package_name, cwd=cwd, env=env)
+    for candidate in (package.path / "launch" / file_name, package.path / file_name):
+        if candidate.is_file():
+            return candidate
+    matches = sorted(p for p in package.path.rglob(file_name) if p.is_file())
+    if matches:
+        return matches[0]
+    found = sorted(str(p.relative_to(package.path)) for p in package.path.rglob("*.launch"))
+    raise LaunchError(
+        f"no launch file {file_name} in package {package_name} ({package.path})",
+        hint="create it in the package's launch/ folder, or use one of the listed files",
+        details=found or ["(the package has no .launch files)"],
+    )
+
+
+def load(words: list[str]) -> LaunchPlan:
+    from catkinpy.launch.loader import load_launch
+    from catkinpy.workspace.index import find_package
+
+    cwd, env = Path.cwd(), dict(os.environ)
+    target, args = split_target(words)
+    path = launch_file_path(target, cwd, env)
+    return load_launch(path, args, lambda name: find_package(name, cwd=cwd, env=env).path)
+
+
+def program_for(node: Node) -> list[str]:
+    """What `--args` shows as the program: how catkinpy starts the node."""
+    from catkinpy.ros.process import python_executable
+    from catkinpy.workspace.index import find_package
+    from catkinpy.workspace.node_lookup import find_node
+
+    target = find_node(find_package(node.package), node.executable)
+    if target.python:
+        return [python_executable(), "-m", "catkinpy.ros.node_exec", str(target.path)]
+    return [str(target.path)]
+
+
+def inspect(
+    words: list[str], nodes: bool, node_args: str | None, dump_params: bool, files: bool,
+    ros_args: bool,
+) -> None:  # fmt: skip
+    chosen = [nodes, node_args is not None, dump_params, files, ros_args]
+    if sum(chosen) > 1:
+        raise UsageError(f"launch: give only one of {INSPECTIONS}")
+    if not any(chosen):
+        raise UsageError(
+            f"launch: running launch files: use one of {INSPECTIONS}",
+            hint="running the nodes of a launch file is not available in this version yet",
+        )
+    if not words:
+        raise UsageError("launch: give PKG FILE.launch or PATH")
+    from catkinpy.launch import dump, ros2_args
+
+    plan = load(words)
+    for warning in plan.warnings:
+        typer.echo(f"catkinpy launch: warning: {warning}", err=True)
+    if nodes:
+        output = dump.node_list(plan)
+    elif node_args is not None:
+        output = dump.node_args(plan, node_args, program_for, os.environ)
+    elif dump_params:
+        output = dump.dump_params(plan)
+    elif files:
+        output = dump.file_list(plan)
+    else:
+        output = ros2_args.ros2_command_lines(plan)
+    typer.echo(output, nl=False)
+
+
+def register(app: typer.Typer) -> None:
+    @app.command("launch", help=HELP)
+    def launch_command(
+        words: list[str] | None = typer.Argument(  # noqa: B008
+            None, metavar="PKG FILE.launch | PATH [name:=value]...", show_default=False
+        ),
+        nodes: bool = typer.Option(False, "--nodes", help="Print the full name of every node."),
+        node_args: str | None = typer.Option(
+            None, "--args", metavar="NODE", help="Print the command line of node NODE."
+        ),
+        dump_params: bool = typer.Option(
+            False, "--dump-params", help="Print every parameter as YAML (name: value)."
+        ),
+        files: bool = typer.Option(False, "--files", help="Print every launch file read."),
+        ros_args: bool = typer.Option(
+            False, "--ros-args", help="Print each node's ROS 2 command line (--ros-args ...)."
+        ),
+    ) -> None:
+        inspect(list(words or []), nodes, node_args, dump_params, files, ros_args)

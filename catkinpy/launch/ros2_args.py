@@ -1,0 +1,94 @@
+"""A node of the plan as ROS 2 arguments: `--ros-args` with the node name,
+namespace, remaps and private parameters, before the node's own `args`
+(ROS 1 forms translated). catkinpy's `launch --ros-args` prints these.
+
+rcl takes the first `__node` remap and the last value of a parameter, so the
+launch block goes first (the launch file's name wins, as in ROS 1, where
+roslaunch appends `__name:=`) and `_param:=` in `args` still overrides.
+"""
+
+from __future__ import annotations
+
+import shlex
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from catkinpy.launch.plan import LaunchPlan, Node
+from catkinpy.ros.names import translate_ros1_args
+
+INT64 = 2**63
+
+
+def ros2_parameters(plan: LaunchPlan, node: Node) -> dict[str, Any]:
+    """The node's private parameters as ROS 2 holds them: `a/b` → `a.b`,
+    values a ROS 2 parameter can take (others become their YAML text)."""
+    return {
+        key.replace("/", "."): _ros2_value(value)
+        for key, value in sorted(plan.node_params(node).items())
+    }
+
+
+def _ros2_value(value: Any) -> Any:
+    if isinstance(value, bool | float | str):
+        return value
+    if isinstance(value, int):
+        return value if -INT64 <= value < INT64 else str(value)
+    if isinstance(value, bytes):
+        return list(value)
+    if isinstance(value, list) and value and _same_kind(value):
+        return value
+    # ROS 2 has no mapping, mixed-list, empty-list or null parameters.
+    return _flow_yaml(value) if value is not None else ""
+
+
+def _same_kind(values: list[Any]) -> bool:
+    kinds = {type(v) for v in values}
+    if not kinds <= {bool, int, float, str}:
+        return False
+    if any(isinstance(v, int) and not -INT64 <= v < INT64 for v in values):
+        return False
+    return len(kinds) == 1 or kinds == {int, float}
+
+
+def _flow_yaml(value: Any) -> str:
+    text = yaml.safe_dump(value, default_flow_style=True, width=2**30)
+    return text.removesuffix("\n...\n").rstrip("\n")
+
+
+def params_file_text(plan: LaunchPlan, node: Node) -> str:
+    """A `--params-file` for the node: `/ns/name: {ros__parameters: ...}`."""
+    params = ros2_parameters(plan, node)
+    return yaml.safe_dump({node.full_name: {"ros__parameters": params}}, sort_keys=True)
+
+
+def ros2_arguments(plan: LaunchPlan, node: Node, params_file: Path | None = None) -> list[str]:
+    """The arguments the node's process gets after its program."""
+    block = ["--ros-args", "-r", f"__node:={node.name}"]
+    namespace = node.namespace.rstrip("/")
+    if namespace:
+        block += ["-r", f"__ns:={namespace}"]
+    for source, target in node.remaps:
+        block += ["-r", f"{_private(source)}:={_private(target)}"]
+    if params_file is not None:
+        block += ["--params-file", str(params_file)]
+    else:
+        for key, value in ros2_parameters(plan, node).items():
+            block += ["-p", f"{key}:={_flow_yaml(value)}"]
+    own = translate_ros1_args(shlex.split(node.args))
+    return [*block, "--", *own] if own else block
+
+
+def _private(name: str) -> str:
+    return "~/" + name[1:] if name.startswith("~") and not name.startswith("~/") else name
+
+
+def ros2_command_lines(plan: LaunchPlan) -> str:
+    """`catkinpy launch --ros-args`: one line a node, `NAME: [ENV=..] PKG TYPE ARGS`."""
+    lines = []
+    for node in plan.nodes:
+        env = [f"{key}={value}" for key, value in node.env]
+        words = [*env, node.package, node.executable, *ros2_arguments(plan, node)]
+        lines.append(f"{node.full_name}: {shlex.join(words)}")
+    return "\n".join(lines) + "\n"
