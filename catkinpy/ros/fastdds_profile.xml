@@ -8,13 +8,16 @@
   profile that only adds a descriptor would drop UDPv4 (other hosts, and
   discovery traffic) or SHM. The shared-memory segment is 16 MB instead of
   512 KB, so a 640x480 rgb8 frame (900 KB) goes through shared memory
-  instead of falling back to fragmented UDP (median latency ~14 ms → ~4 ms).
+  instead of falling back to fragmented UDP (median latency measured ~15 ms → ~5 ms).
 
-  Discovery: more and faster initial announcements, so a fresh process
-  (a node, or `catkinpy node list`) finds the others without waiting for
-  the next periodic announcement (every 3 s by default), and a 1 s
-  announcement period with a 10 s lease, so a lost first exchange costs
-  at most ~1 s and a killed node leaves the graph after 10 s instead of 20 s.
+  Discovery: a fresh process (a node, or `catkinpy node list`) usually
+  finds the others within ~0.1 s, but about 1 try in 5 its first exchange
+  is lost and it waits for the next periodic announcement: every 3 s by
+  default (the ~2.5 s slow cases). Announcing every 0.5 s bounds that wait
+  (measured: slow cases > 1 s 3-5/20 -> 0/20, max 2.6 s -> 0.5 s); the
+  extra traffic is one small packet per participant and peer every 0.5 s.
+  The 10 s lease (default 20 s) makes a killed node leave the graph sooner.
+  More, faster initial announcements help the first exchange on a busy host.
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
@@ -50,7 +53,7 @@
               <sec>10</sec>
             </leaseDuration>
             <leaseAnnouncement>
-              <sec>1</sec>
+              <sec>0</sec><nanosec>500000000</nanosec>
             </leaseAnnouncement>
           </discovery_config>
         </builtin>

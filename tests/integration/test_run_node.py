@@ -126,6 +126,7 @@ def test_run_node_params_and_ctrl_c(
     assert code == 0, proc.output()
     assert elapsed < 1.0
     assert "Traceback" not in proc.output()
+    assert "XMLPARSER" not in proc.output()  # the Fast DDS profile loads cleanly
 
 
 @pytest.mark.ros

@@ -124,3 +124,25 @@ def test_coercions() -> None:
         as_bool("maybe", "b")
     with pytest.raises(ValueError):
         as_int(True, "n")
+
+
+def test_fastdds_profile_keeps_both_transports_and_big_segment() -> None:
+    from lxml import etree
+
+    from catkinpy.resources import fastdds_profile
+
+    ns = {"f": "http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles"}
+    root = etree.parse(str(fastdds_profile())).getroot()
+
+    def texts(element: etree._Element, path: str) -> list[str]:
+        return [e.text or "" for e in element.iterfind(path, ns)]
+
+    assert sorted(texts(root, ".//f:transport_descriptor/f:type")) == ["SHM", "UDPv4"]
+    segment = texts(root, ".//f:transport_descriptor/f:segment_size")
+    assert int(segment[0]) >= 4 * 640 * 480 * 3  # several 900 KB frames in flight
+    participants = [
+        p for p in root.iterfind(".//f:participant", ns) if p.get("is_default_profile") == "true"
+    ]
+    assert len(participants) == 1
+    assert len(texts(participants[0], ".//f:userTransports/f:transport_id")) == 2
+    assert texts(participants[0], ".//f:useBuiltinTransports") == ["false"]
