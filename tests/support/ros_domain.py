@@ -5,7 +5,9 @@ from __future__ import annotations
 import itertools
 import os
 
-_counter = itertools.count()
+# Start at a pid-derived offset: several pytest runs share this machine at
+# once, and each starting at domain 1 would put their nodes in one graph.
+_counter = itertools.count(os.getpid())
 # Domain ids 1..100 stay clear of the ports Linux hands out as ephemeral.
 _MAX_DOMAIN = 100
 
