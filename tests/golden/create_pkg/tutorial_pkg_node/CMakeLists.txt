@@ -61,11 +61,10 @@ add_executable(${PROJECT_NAME}_node src/tutorial_pkg_node.py)
 #############
 
 ## Mark executable scripts (Python etc.) for installation
-## catkinpy also takes the programs listed here as the package's executables
-# catkin_install_python(PROGRAMS
-#   scripts/my_python_script
-#   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
-# )
+## catkinpy also takes the programs given to catkin_install_python as the
+## package's executables, named after the file: a call with
+## `PROGRAMS scripts/my_python_script` and
+## `DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}` makes my_python_script.
 
 ## Mark other files for installation (e.g. launch and bag files, etc.)
 ## catkinpy finds launch files in the launch/ folder of the package:
