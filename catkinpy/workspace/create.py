@@ -19,7 +19,7 @@ import jinja2
 from catkinpy.errors import PackageError, UsageError
 from catkinpy.stages import DEFAULT_STAGE, STAGES, node_template
 from catkinpy.templating import render
-from catkinpy.workspace.model import Person
+from catkinpy.workspace.model import TOPLEVEL_MARKER, Person
 from catkinpy.workspace.naming import (
     NODE_NAME_RE,
     check_package_name,
@@ -220,6 +220,24 @@ def _entries(plan: PackagePlan) -> list[Entry]:
     return entries
 
 
+def location_notes(parent: Path) -> list[str]:
+    """Warnings about where a package is being created (catkin creates it
+    anyway): in a workspace's root instead of its src/, or inside another
+    package, where `make` would never find it."""
+    if (parent / "src" / TOPLEVEL_MARKER).exists():
+        return [
+            f"note: {parent} is a workspace's root: catkinpy make only finds packages "
+            f"under {parent / 'src'} (cd src and create it there)"
+        ]
+    for folder in (parent, *parent.parents):
+        if (folder / "package.xml").is_file():
+            return [
+                f"note: {parent} is inside the package {folder.name}; packages inside "
+                "packages are not found by catkinpy make (create it in your workspace's src/)"
+            ]
+    return []
+
+
 def create_package(
     parent: Path,
     request: PackageRequest,
@@ -276,6 +294,6 @@ def create_package(
     return CreateResult(
         path=target,
         entries=tuple(_entries(plan)),
-        notes=plan.notes,
+        notes=(*plan.notes, *location_notes(parent)),
         executable=plan.executable,
     )

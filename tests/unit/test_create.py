@@ -441,3 +441,14 @@ def test_failure_while_writing_removes_everything(tmp_path: Path) -> None:
     assert str(tmp_path / "tutorial_pkg") in caught.value.message
     assert ".catkinpy-" not in caught.value.message
     assert os.listdir(tmp_path) == []
+
+
+def test_location_notes_for_a_workspace_root_and_a_package(tmp_path: Path) -> None:
+    ws = tmp_path / "ws"
+    (ws / "src").mkdir(parents=True)
+    init_workspace(ws / "src")
+    assert _create(ws / "src").notes == ()
+    in_root = _create(ws, name="lost_pkg").notes
+    assert len(in_root) == 1 and "workspace's root" in in_root[0]
+    nested = _create(ws / "src" / "tutorial_pkg" / "src", name="inner_pkg").notes
+    assert len(nested) == 1 and "inside the package tutorial_pkg" in nested[0]
