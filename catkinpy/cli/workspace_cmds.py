@@ -95,6 +95,9 @@ def create_pkg(
         help="Also write src/NODE.py from a tutorial stage and its add_executable line.",
     ),
     stage: str | None = typer.Option(None, "--stage", metavar="STAGE", help=_STAGE_HELP),
+    rosdistro: str | None = typer.Option(
+        None, "--rosdistro", hidden=True, help="Accepted for catkin_create_pkg; ignored."
+    ),
 ) -> None:
     """Create a new package NAME in the current folder (your workspace's src/),
     as catkin_create_pkg does: NAME/package.xml, NAME/CMakeLists.txt, NAME/src/
@@ -104,6 +107,7 @@ def create_pkg(
     """
     from catkinpy.workspace.create import PackageRequest, create_package
 
+    del rosdistro  # catkin picks a template set by distro; catkinpy has one
     request = PackageRequest(
         name=name,
         dependencies=tuple(deps or ()),

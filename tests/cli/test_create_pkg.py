@@ -140,6 +140,11 @@ def test_later_stage_adds_what_its_node_imports(
         assert dep == "rclpy" or dep in notes[1]
 
 
+def test_rosdistro_is_accepted_like_catkin(src: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    assert _run(["create_pkg", "p", "--rosdistro", "noetic", "-m", ADA], capsys)[0] == 0
+    assert (src / "p" / "package.xml").is_file()
+
+
 def test_default_stage_is_basic_and_alias_works(
     src: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
