@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import os
 from collections.abc import Sequence
+from dataclasses import dataclass
 from pathlib import Path
 
 from catkinpy.errors import PackageError
@@ -82,32 +83,37 @@ def load_package(folder: Path, *, bundled: bool = False) -> Package:
     )
 
 
-def scan_packages(
-    src: Path, *, bundled: bool = False
-) -> tuple[list[Package], list[PackageError]]:
-    """Every readable package below `src`, sorted by name, and the errors of
-    the others (broken files, and the second of two packages with one name)."""
+@dataclass(frozen=True)
+class BrokenPackage:
+    """A package folder that cannot be used, and why."""
+
+    folder: Path
+    error: PackageError
+
+
+def scan_packages(src: Path, *, bundled: bool = False) -> tuple[list[Package], list[BrokenPackage]]:
+    """Every readable package below `src`, sorted by name, and the others
+    (broken files, and the second of two packages with one name)."""
     by_name: dict[str, Package] = {}
-    errors: list[PackageError] = []
+    broken: list[BrokenPackage] = []
     for folder in find_package_folders(src):
         try:
             package = load_package(folder, bundled=bundled)
         except PackageError as error:
-            errors.append(error)
+            broken.append(BrokenPackage(folder, error))
             continue
         first = by_name.get(package.name)
         if first is None:
             by_name[package.name] = package
             continue
-        errors.append(
-            PackageError(
-                f"two packages are named '{package.name}': "
-                f"{display_path(first.manifest.path)} and {display_path(package.manifest.path)}",
-                hint="package names must be unique: rename one in its package.xml, or put "
-                "an empty CATKIN_IGNORE file into the folder of the one to skip",
-            )
+        duplicate = PackageError(
+            f"two packages are named '{package.name}': "
+            f"{display_path(first.manifest.path)} and {display_path(package.manifest.path)}",
+            hint="package names must be unique: rename one in its package.xml, or put "
+            "an empty CATKIN_IGNORE file into the folder of the one to skip",
         )
-    return [by_name[name] for name in sorted(by_name)], errors
+        broken.append(BrokenPackage(folder, duplicate))
+    return [by_name[name] for name in sorted(by_name)], broken
 
 
 def combine_errors(errors: Sequence[PackageError], src: Path) -> PackageError:
@@ -127,7 +133,7 @@ def combine_errors(errors: Sequence[PackageError], src: Path) -> PackageError:
 def discover_packages(src: Path, *, bundled: bool = False) -> list[Package]:
     """Every package below `src`, sorted by name. Raises PackageError naming
     every problem of every broken package, or both paths of a duplicate name."""
-    packages, errors = scan_packages(src, bundled=bundled)
-    if errors:
-        raise combine_errors(errors, src)
+    packages, broken = scan_packages(src, bundled=bundled)
+    if broken:
+        raise combine_errors([item.error for item in broken], src)
     return packages

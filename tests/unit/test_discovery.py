@@ -136,8 +136,9 @@ def test_all_broken_packages_are_reported_together(
     assert info.value.details[0] == "src/bad/package.xml:4: version '1' is not X.Y.Z (e.g. 0.1.0)"
     assert info.value.details[1].startswith("src/cmake/CMakeLists.txt:1: unbalanced parentheses")
     assert info.value.details[2].startswith("src/worse/package.xml:1: malformed XML")
-    good, errors = scan_packages(Path("src"))
-    assert names(good) == ["good"] and len(errors) == 3
+    good, broken = scan_packages(Path("src"))
+    assert names(good) == ["good"]
+    assert [item.folder.name for item in broken] == ["bad", "cmake", "worse"]
 
 
 def test_hundred_packages_are_read_quickly(tmp_path: Path) -> None:
