@@ -120,7 +120,7 @@ class ImageSaver(Node):
             self.problems.error(str(error))
             return
         except OSError as error:
-            self.problems.error(f"Couldn't save image {filename}: {error.strerror or error}")
+            self.problems.error(f"Couldn't save image {filename}: {write_problem(error)}")
             self.save_requested = False
             return
         node_support.logger(self).info(f"Saved image {filename}")
@@ -146,6 +146,14 @@ def check_settings(filename_format: str, encoding: str) -> None:
         file_format_of(format_filename(filename_format, 0))
     except ValueError as error:
         raise node_support.NodeConfigError(str(error)) from None
+
+
+def write_problem(error: OSError) -> str:
+    """Why a file could not be written, in words (mkdir of a folder whose
+    name is taken by a file says only "File exists")."""
+    if isinstance(error, FileExistsError | NotADirectoryError) and error.filename:
+        return f"{error.filename} is a file, not a folder"
+    return error.strerror or str(error)
 
 
 def write_image(path: Path, picture: PillowImage.Image, file_format: str) -> None:

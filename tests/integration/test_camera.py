@@ -1,0 +1,149 @@
+"""astra_launch's simulated camera as a real process: what it publishes, its
+parameters (at start and at runtime), bad values, and a quiet exit."""
+
+from __future__ import annotations
+
+import signal
+import statistics
+import subprocess
+from pathlib import Path
+from typing import Any
+
+import numpy
+import pytest
+from PIL import Image as PillowImage
+
+from catkinpy.bundled.camera_frames import moving_level
+from tests.support.bundled import TOPIC, assert_quiet_exit, camera_argv, set_parameter
+from tests.support.graph import GraphProbe
+from tests.support.procs import ProcessGroup
+
+pytestmark = [pytest.mark.ros, pytest.mark.timeout(60)]
+
+
+def frames(graph: GraphProbe, count: int, topic: str = TOPIC) -> list[Any]:
+    from sensor_msgs.msg import Image
+
+    return graph.collect(topic, Image, count, timeout=15)
+
+
+def brightness(message: Any) -> int:
+    return int(numpy.frombuffer(message.data, numpy.uint8).mean())
+
+
+def test_constant_frames_are_stamped_rgb8_of_the_brightness(
+    procs: ProcessGroup, graph: GraphProbe
+) -> None:
+    camera = procs.start(camera_argv(pattern="constant", brightness=77))
+    camera.wait_output(r"publishing 640x480 rgb8 at 30 Hz on /camera/rgb/image_raw")
+    received = frames(graph, 3)
+    for message in received:
+        assert (message.width, message.height, message.step) == (640, 480, 1920)
+        assert message.encoding == "rgb8"
+        assert message.header.frame_id == "camera_rgb_optical_frame"
+        assert message.header.stamp.sec > 0
+        data = numpy.frombuffer(message.data, numpy.uint8)
+        assert data.size == 640 * 480 * 3
+        assert (data == 77).all()
+    assert_quiet_exit(camera, signal.SIGTERM)
+
+
+def test_moving_pattern_follows_its_formula(procs: ProcessGroup, graph: GraphProbe) -> None:
+    procs.start(camera_argv(rate=60))  # pattern moving is the default
+    levels = [brightness(m) for m in frames(graph, 20)]
+    # Consecutive frames k0, k0 + 1, ... of the documented cycle (reliable: no loss).
+    starts = [k0 for k0 in range(120) if all(
+        moving_level(k0 + i) == level for i, level in enumerate(levels)
+    )]
+    assert starts, f"brightness {levels} is no stretch of the moving pattern"
+    assert len(set(levels)) > 1
+
+
+def test_size_rate_and_ros1_typed_values(procs: ProcessGroup, graph: GraphProbe) -> None:
+    # rate:=100 is an int for the float parameter (ROS 1 typing), and accepted.
+    procs.start(camera_argv(width=320, height=240, rate=100, pattern="constant"))
+    received = frames(graph, 40)
+    assert {(m.width, m.height) for m in received} == {(320, 240)}
+    stamps = [m.header.stamp.sec + m.header.stamp.nanosec * 1e-9 for m in received]
+    period = statistics.median(b - a for a, b in zip(stamps, stamps[1:], strict=False))
+    assert 0.007 < period < 0.013, f"median period {period:.4f} s for rate 100"
+
+
+def test_renamed_node_moves_its_topic(procs: ProcessGroup, graph: GraphProbe) -> None:
+    procs.start(camera_argv("-r", "__node:=front_camera", pattern="constant"))
+    graph.wait_for_node("/front_camera")
+    assert frames(graph, 1, "/front_camera/rgb/image_raw")[0].width == 640
+
+
+def test_folder_images_play_in_name_order(
+    procs: ProcessGroup, graph: GraphProbe, tmp_path: Path
+) -> None:
+    folder = tmp_path / "pictures"
+    folder.mkdir()
+    PillowImage.new("RGB", (10, 10), (200, 0, 0)).save(folder / "a.png")
+    PillowImage.new("RGB", (32, 24), (0, 0, 90)).save(folder / "b.png")
+    (folder / "notes.txt").write_text("not an image", encoding="utf-8")
+    procs.start(camera_argv(folder=folder, width=64, height=48, rate=20))
+    colours = []
+    for message in frames(graph, 4):
+        assert (message.width, message.height) == (64, 48)
+        pixels = numpy.frombuffer(message.data, numpy.uint8).reshape(48, 64, 3)
+        colours.append(tuple(int(v) for v in pixels.reshape(-1, 3).mean(axis=0)))
+    assert set(colours) == {(200, 0, 0), (0, 0, 90)}
+    assert all(a != b for a, b in zip(colours, colours[1:], strict=False)), colours
+
+
+def test_brightness_changes_at_runtime_and_bad_values_are_refused(
+    procs: ProcessGroup, graph: GraphProbe
+) -> None:
+    procs.start(camera_argv(pattern="constant", brightness=10, rate=50))
+    assert brightness(frames(graph, 1)[0]) == 10
+    assert set_parameter(graph, "/camera", "brightness", 200).successful
+    graph.wait_for_condition(
+        lambda: brightness(frames(graph, 1)[0]) == 200, 5, "frames of brightness 200"
+    )
+    refused = set_parameter(graph, "/camera", "brightness", 300)
+    assert not refused.successful
+    assert "0-255" in refused.reason
+    assert brightness(frames(graph, 2)[-1]) == 200
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (camera_argv(width=0), "image size must be positive"),
+        (camera_argv(height=-5), "image size must be positive"),
+        (camera_argv(rate=0), "rate must be between 0 and 1000 Hz"),
+        (camera_argv(rate=-30.0), "rate must be between 0 and 1000 Hz"),
+        (camera_argv(pattern="zigzag"), "unknown pattern 'zigzag'"),
+        (camera_argv(brightness=256), "brightness must be 0-255"),
+        (camera_argv(width="wide"), "parameter 'width' must be an integer"),
+        (camera_argv(folder="/nonexistent/pictures"), "does not exist"),
+    ],
+)
+def test_invalid_parameters_fail_with_one_line(
+    args: list[str], message: str, ros_env: dict[str, str]
+) -> None:
+    result = subprocess.run(args, env=ros_env, capture_output=True, text=True, timeout=30)
+    assert result.returncode == 1
+    assert result.stdout == ""
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1, result.stderr
+    assert lines[0].startswith("camera: error: ")
+    assert message in lines[0]
+
+
+def test_empty_folder_fails_with_one_line(tmp_path: Path, ros_env: dict[str, str]) -> None:
+    result = subprocess.run(
+        camera_argv(folder=tmp_path), env=ros_env, capture_output=True, text=True, timeout=30
+    )
+    assert result.returncode == 1
+    assert result.stderr.strip() == (
+        f"camera: error: folder {tmp_path} holds no .png or .jpg images"
+    )
+
+
+def test_sigint_ends_the_camera_quietly(procs: ProcessGroup, graph: GraphProbe) -> None:
+    camera = procs.start(camera_argv())
+    frames(graph, 1)
+    assert_quiet_exit(camera, signal.SIGINT)

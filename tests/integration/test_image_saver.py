@@ -1,0 +1,182 @@
+"""image_view's image_saver as a real process, fed by the simulated camera or
+by images this test publishes: every frame or one per ~save call, the ROS 1
+file names, encodings, unwritable folders and bad parameters."""
+
+from __future__ import annotations
+
+import re
+import signal
+import subprocess
+from pathlib import Path
+from typing import Any
+
+import numpy
+import pytest
+from PIL import Image as PillowImage
+
+from tests.support.bundled import assert_quiet_exit, camera_argv, saver_argv
+from tests.support.graph import GraphProbe
+from tests.support.procs import ProcessGroup, wait_for
+
+pytestmark = [pytest.mark.ros, pytest.mark.timeout(60)]
+
+
+def images_in(folder: Path) -> list[Path]:
+    return sorted(p for p in folder.iterdir() if p.suffix in (".jpg", ".png"))
+
+
+def call_save(graph: GraphProbe) -> None:
+    from std_srvs.srv import Empty
+
+    graph.call("/image_saver/save", Empty, Empty.Request())
+
+
+def test_saves_every_frame_with_the_default_name(
+    procs: ProcessGroup, graph: GraphProbe, tmp_path: Path
+) -> None:
+    procs.start(camera_argv(pattern="constant", brightness=77, rate=20))
+    saver = procs.start(saver_argv(), cwd=tmp_path)
+    saver.wait_output(r"Saved image left0002\.jpg", timeout=15)
+    names = [p.name for p in images_in(tmp_path)]
+    assert names[:3] == ["left0000.jpg", "left0001.jpg", "left0002.jpg"]
+    with PillowImage.open(tmp_path / "left0000.jpg") as image:
+        assert image.format == "JPEG"
+        assert image.size == (640, 480)
+        assert abs(numpy.asarray(image).mean() - 77) < 1
+    assert not [p for p in tmp_path.iterdir() if p.name.startswith(".")], "temporary files left"
+    assert_quiet_exit(saver, signal.SIGTERM)
+
+
+def test_without_save_all_image_each_save_call_saves_the_next_frame(
+    procs: ProcessGroup, graph: GraphProbe, tmp_path: Path
+) -> None:
+    from sensor_msgs.msg import Image
+
+    procs.start(camera_argv(pattern="constant", brightness=50, rate=30))
+    fmt = str(tmp_path / "shots" / "image%04d.%s")
+    # The remap as the tutorial's launch file writes it: from="/image".
+    saver = procs.start(
+        saver_argv(remap_from="/image", save_all_image=False, filename_format=fmt)
+    )
+    graph.wait_for_node("/image_saver")
+    graph.collect("/camera/rgb/image_raw", Image, 10)  # frames flow, nothing is saved
+    graph.wait_for_condition(
+        lambda: graph.node.count_publishers("/camera/rgb/image_raw") == 1
+        and graph.node.count_subscribers("/camera/rgb/image_raw") >= 1,
+        10, "image_saver subscribed",
+    )
+    assert not (tmp_path / "shots").exists()
+    call_save(graph)
+    saver.wait_output(r"Saved image .*image0000\.jpg")
+    graph.collect("/camera/rgb/image_raw", Image, 10)
+    assert [p.name for p in images_in(tmp_path / "shots")] == ["image0000.jpg"]
+    call_save(graph)
+    saver.wait_output(r"Saved image .*image0001\.jpg")
+    assert len(images_in(tmp_path / "shots")) == 2
+
+
+def publish_until_saved(graph: GraphProbe, message: Any, folder: Path) -> Path:
+    from sensor_msgs.msg import Image
+
+    publisher = graph.node.create_publisher(Image, "/image", 10)
+    try:
+        def saved() -> list[Path]:
+            publisher.publish(message)
+            graph.spin_for(0.1)
+            return images_in(folder)
+
+        found = wait_for(saved, 15, what=f"an image saved in {folder}")
+        assert isinstance(found, list)
+        first: Path = found[0]
+        return first
+    finally:
+        graph.node.destroy_publisher(publisher)
+
+
+def image_message(encoding: str, pixels: numpy.ndarray, bigendian: bool = False) -> Any:
+    from sensor_msgs.msg import Image
+
+    message = Image()
+    message.height, message.width = pixels.shape[:2]
+    message.encoding = encoding
+    message.is_bigendian = int(bigendian)
+    message.step = pixels.strides[0]
+    message.data = pixels.tobytes()
+    return message
+
+
+RGB = numpy.array(
+    [[[255, 0, 0], [0, 255, 0], [0, 0, 255], [10, 20, 30]]] * 3, dtype=numpy.uint8
+)
+
+
+@pytest.mark.parametrize(
+    ("encoding", "pixels", "target", "expected"),
+    [
+        ("rgb8", RGB, "bgr8", RGB),
+        ("bgr8", RGB[:, :, ::-1].copy(), "bgr8", RGB),
+        ("rgba8", numpy.dstack([RGB, numpy.full(RGB.shape[:2], 128, numpy.uint8)]),
+         "rgba8", numpy.dstack([RGB, numpy.full(RGB.shape[:2], 128, numpy.uint8)])),
+        ("bgra8", numpy.dstack([RGB[:, :, ::-1], numpy.full(RGB.shape[:2], 9, numpy.uint8)]),
+         "bgr8", RGB),
+        ("mono8", RGB[:, :, 1].copy(), "mono8", RGB[:, :, 1]),
+        ("mono16", (RGB[:, :, 0].astype(numpy.uint16) * 250), "mono16",
+         RGB[:, :, 0].astype(numpy.uint16) * 250),
+    ],
+)
+def test_encodings_are_written_losslessly_as_png(
+    procs: ProcessGroup,
+    graph: GraphProbe,
+    tmp_path: Path,
+    encoding: str,
+    pixels: numpy.ndarray,
+    target: str,
+    expected: numpy.ndarray,
+) -> None:
+    saver = procs.start(
+        saver_argv(image="/image", encoding=target, filename_format=tmp_path / "f%04d.png")
+    )
+    graph.wait_for_node("/image_saver")
+    saved = publish_until_saved(graph, image_message(encoding, pixels), tmp_path)
+    with PillowImage.open(saved) as image:
+        assert numpy.array_equal(numpy.asarray(image), expected), numpy.asarray(image)
+    assert "Traceback" not in saver.output()
+
+
+def test_unwritable_folder_is_reported_once_and_the_node_keeps_running(
+    procs: ProcessGroup, graph: GraphProbe, tmp_path: Path
+) -> None:
+    blocker = tmp_path / "not_a_folder"
+    blocker.write_text("a file where a folder should be", encoding="utf-8")
+    procs.start(camera_argv(pattern="constant", rate=30))
+    saver = procs.start(saver_argv(filename_format=str(blocker / "left%04i.%s")))
+    saver.wait_output(r"Couldn't save image .*not_a_folder/left0000\.jpg")
+    from sensor_msgs.msg import Image
+
+    graph.collect("/camera/rgb/image_raw", Image, 20)  # ~20 more frames it could not save
+    assert len(re.findall(r"Couldn't save image", saver.output())) == 1, saver.output()
+    call_save(graph)  # still serving
+    assert saver.popen.poll() is None
+    assert_quiet_exit(saver, signal.SIGINT)
+
+
+@pytest.mark.parametrize(
+    ("parameters", "message"),
+    [
+        ({"encoding": "yuv422"}, "unknown encoding 'yuv422'"),
+        ({"filename_format": "frame%04d.xyz"}, "unknown image type .xyz"),
+        ({"filename_format": "a%db%dc%d.%s"}, "must have at most %04i and %s"),
+        ({"save_all_image": "maybe"}, "parameter 'save_all_image' must be true or false"),
+    ],
+)
+def test_bad_parameters_fail_with_one_line(
+    parameters: dict[str, str], message: str, ros_env: dict[str, str]
+) -> None:
+    result = subprocess.run(
+        saver_argv(**parameters), env=ros_env, capture_output=True, text=True, timeout=30
+    )
+    assert result.returncode == 1
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1, result.stderr
+    assert lines[0].startswith("image_saver: error: ")
+    assert message in lines[0]

@@ -1,0 +1,115 @@
+"""The node templates, one per tutorial stage: each renders to valid,
+lint-clean Python, starts with a shebang and its generated-from comment, and
+is the previous stage's file plus lines (as the tutorial adds lines)."""
+
+from __future__ import annotations
+
+import difflib
+import importlib.util
+import subprocess
+import sys
+from pathlib import Path
+
+import jinja2
+import pytest
+
+from catkinpy.stages import STAGES, node_template
+from catkinpy.templating import render, template_names
+
+
+def rendered(stage: str, node_name: str = "example_node") -> str:
+    return render(node_template(stage), node_name=node_name, package="tutorial_pkg")
+
+
+def test_every_stage_has_a_template_and_no_other_exists() -> None:
+    assert template_names("nodes/") == sorted(node_template(s) for s in STAGES)
+
+
+@pytest.mark.parametrize("stage", STAGES)
+def test_stage_compiles_with_shebang_and_header(stage: str) -> None:
+    text = rendered(stage)
+    lines = text.splitlines()
+    assert lines[0] == "#!/usr/bin/env python3"
+    assert lines[1] == f"# generated from catkinpy/templates/nodes/{stage}.py.j2"
+    compile(text, f"{stage}.py", "exec")
+    assert 'super().__init__("example_node")' in text
+    assert "rclpy.init(args=sys.argv)" in text
+    assert "rclpy.spin(node)" in text
+    assert "rclpy.try_shutdown()" in text
+    assert text.endswith('if __name__ == "__main__":\n    main()\n')
+
+
+@pytest.mark.parametrize("stage", STAGES)
+def test_node_name_comes_from_the_context(stage: str) -> None:
+    text = rendered(stage, node_name="tutorial_pkg_node")
+    assert 'super().__init__("tutorial_pkg_node")' in text
+    assert 'super().__init__("example_node")' not in text
+
+
+def test_missing_context_is_an_error() -> None:
+    with pytest.raises(jinja2.UndefinedError):
+        render(node_template("basic"), node_name="example_node")
+
+
+@pytest.mark.parametrize(("before", "after"), list(zip(STAGES, STAGES[1:], strict=False)))
+def test_each_stage_is_the_previous_one_plus_lines(before: str, after: str) -> None:
+    # Line 2 names the template, so it differs by design.
+    old = rendered(before).splitlines()[2:]
+    new = rendered(after).splitlines()[2:]
+    changes = [
+        (tag, old[i1:i2], new[j1:j2])
+        for tag, i1, i2, j1, j2 in difflib.SequenceMatcher(a=old, b=new, autojunk=False)
+        .get_opcodes()
+        if tag != "equal"
+    ]
+    assert changes, f"{after} adds nothing to {before}"
+    assert all(tag == "insert" for tag, _, _ in changes), [c for c in changes if c[0] != "insert"]
+
+
+# What each stage adds, as the tutorial's step asks (first stage that has it).
+FEATURES = {
+    "basic": ["self.create_timer(1.0 / 50, self.loop)"],
+    "subscribe": [
+        '"/camera/rgb/image_raw", self.image_callback, 10',
+        "numpy.frombuffer(image.data, dtype=numpy.uint8)",
+        'print(f"Brightness: {brightness}", flush=True)',
+    ],
+    "param": ['"print_brightness", False', 'self.get_parameter("print_brightness")'],
+    "publish": ['self.create_publisher(UInt8, "~/brightness", 1)'],
+    "service_client": [
+        'self.create_client(Empty, "/image_saver/save")',
+        "if self.frames_passed > 100:",
+        "call_async(Empty.Request())",
+        "once=True",
+    ],
+    "service_server": [
+        'self.create_service(\n            Trigger, "~/saved_images"',
+        'f"Saved images: {self.saved_images}"',
+    ],
+}
+
+
+@pytest.mark.parametrize("stage", STAGES)
+def test_stage_has_its_features_and_not_the_next_ones(stage: str) -> None:
+    text = rendered(stage)
+    index = STAGES.index(stage)
+    for feature_stage, features in FEATURES.items():
+        for feature in features:
+            present = feature in text
+            assert present == (STAGES.index(feature_stage) <= index), (stage, feature)
+    code = "\n".join(line.split("#")[0] for line in text.splitlines())
+    assert ".call(" not in code, "a blocking service call inside a callback deadlocks"
+
+
+@pytest.mark.skipif(importlib.util.find_spec("ruff") is None, reason="ruff not installed")
+def test_rendered_nodes_are_lint_clean(tmp_path: Path) -> None:
+    for stage in STAGES:
+        (tmp_path / f"{stage}.py").write_text(rendered(stage), encoding="utf-8")
+    # Import sorting (I) is left out: the stages add imports one line at a
+    # time, as the tutorial adds #include lines, where isort would merge them.
+    result = subprocess.run(
+        [sys.executable, "-m", "ruff", "check", "--no-cache", "--isolated",
+         "--line-length", "100", "--select", "E,W,F,B,UP", str(tmp_path)],
+        capture_output=True, text=True, timeout=60,
+    )
+    assert result.returncode == 0, result.stdout + result.stderr
