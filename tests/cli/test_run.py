@@ -195,6 +195,7 @@ def test_start_is_fast_and_imports_no_rclpy(workspace: Path) -> None:
     first_line_at = json.loads(result.stdout)["t"]
     imported = {line.rsplit("|", 1)[-1].strip() for line in result.stderr.splitlines()}
     assert "typer" in imported  # the catkinpy process is in the import log
-    assert not any(name.split(".")[0] in ("rclpy", "yaml", "jinja2", "lxml") for name in imported)
+    heavy = {"rclpy", "numpy", "jinja2", "yaml"}  # lxml is fine: package.xml is read
+    assert not {name.split(".")[0] for name in imported} & heavy
     # Generous bound for a loaded 2-core machine; typically ~0.25 s.
     assert first_line_at - start < 2.0
