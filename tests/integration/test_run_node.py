@@ -185,3 +185,50 @@ def test_errors_as_a_learner_sees_them(workspace: Path, ros_env: dict[str, str])
     assert "hint: uncomment line 6" in commented.stderr
     assert "catkinpy make" in commented.stderr
     assert "Traceback" not in commented.stderr
+
+
+@pytest.mark.ros
+@pytest.mark.timeout(90)
+def test_learner_flow_create_pkg_make_run(
+    tmp_path: Path, ros_env: dict[str, str], procs: ProcessGroup, graph: GraphProbe
+) -> None:
+    """The tutorial's commands: init_workspace, create_pkg --node, make, then
+    run the generated node (param stage) and its devel relay."""
+    src = tmp_path / "ros_workspace" / "src"
+    src.mkdir(parents=True)
+
+    def catkinpy(*args: str, cwd: Path) -> None:
+        done = subprocess.run(
+            [*CATKINPY, *args], cwd=cwd, env=ros_env, capture_output=True, text=True, timeout=60
+        )
+        assert done.returncode == 0, done.stderr
+
+    catkinpy("init_workspace", cwd=src)
+    catkinpy(
+        "create_pkg", "tutorial_pkg", "rclpy", "std_msgs", "sensor_msgs",
+        "--node", "example_node", "--stage", "param", cwd=src,
+    )
+    proc = procs.start(
+        [*CATKINPY, "run", "tutorial_pkg", "example_node", "_print_brightness:=true",
+         "__name:=tutorial_pkg_node"],
+        cwd=src / "tutorial_pkg",
+    )
+    graph.wait_for_node("/tutorial_pkg_node", timeout=20)
+    from rcl_interfaces.srv import GetParameters
+
+    response = graph.call(
+        "/tutorial_pkg_node/get_parameters", GetParameters,
+        GetParameters.Request(names=["print_brightness"]),
+    )
+    assert (response.values[0].type, response.values[0].bool_value) == (1, True)
+    code, elapsed = _stop_with(proc.popen, signal.SIGINT)
+    assert code == 0, proc.output()
+    assert elapsed < 1.0
+
+    catkinpy("make", cwd=src.parent)
+    relay = src.parent / "devel" / "lib" / "tutorial_pkg" / "example_node"
+    proc = procs.start([str(relay), "__ns:=/robot"])
+    graph.wait_for_node("/robot/example_node", timeout=20)
+    code, elapsed = _stop_with(proc.popen, signal.SIGTERM)
+    assert code == 0, proc.output()
+    assert elapsed < 1.0
