@@ -34,6 +34,9 @@ _TOKEN = re.compile(
 )
 
 
+_MAX_DEPTH = 32  # far beyond any real condition; keeps the recursion bounded
+
+
 class ConditionSyntaxError(ValueError):
     """A condition that does not follow the grammar above."""
 
@@ -56,6 +59,7 @@ class _Parser:
     def __init__(self, tokens: list[tuple[str, str]], context: Mapping[str, str]) -> None:
         self.tokens = tokens
         self.pos = 0
+        self.depth = 0
         self.context = context
 
     def peek(self) -> tuple[str, str] | None:
@@ -87,9 +91,13 @@ class _Parser:
     def atom(self) -> bool:
         if self.peek() == ("paren", "("):
             self.take()
+            self.depth += 1
+            if self.depth > _MAX_DEPTH:
+                raise ConditionSyntaxError("parentheses nested too deeply")
             value = self.expression()
             if self.take() != ("paren", ")"):
                 raise ConditionSyntaxError("expected ')'")
+            self.depth -= 1
             return value
         left = self.operand()
         kind, op = self.take()

@@ -23,6 +23,7 @@ from lxml import etree
 
 from catkinpy.errors import PackageError
 from catkinpy.workspace.conditions import ConditionSyntaxError, evaluate_condition
+from catkinpy.workspace.manifest_tags import DEPEND_TAGS, Problems, check_tags, source_line
 from catkinpy.workspace.model import Dependency, PackageManifest, Person
 
 MANIFEST_NAME = "package.xml"
@@ -35,27 +36,10 @@ _VERSION = re.compile(r"^[0-9]+\.[0-9]+\.[0-9]+$")
 _EMAIL = re.compile(
     r"^[-a-zA-Z0-9_%+]+(\.[-a-zA-Z0-9_%+]+)*@[-a-zA-Z0-9%]+(\.[-a-zA-Z0-9%]+)*\.[a-zA-Z]{2,}$"
 )
-_VERSION_ATTRS = ("version_lt", "version_lte", "version_eq", "version_gte", "version_gt")
 _SYNTAX_SUFFIX = re.compile(r",? line \d+, column \d+(?: \(.*\))?$")
 
-DEPEND_TAGS: dict[int, tuple[str, ...]] = {
-    1: ("build_depend", "buildtool_depend", "run_depend", "test_depend"),
-    2: (
-        "depend",
-        "build_depend",
-        "build_export_depend",
-        "buildtool_depend",
-        "buildtool_export_depend",
-        "exec_depend",
-        "test_depend",
-        "doc_depend",
-    ),
-}
-DEPEND_TAGS[3] = DEPEND_TAGS[2]
 # What `<depend>` stands for (REP 140), for the redundancy check.
 _DEPEND_EXPANDS = ("build_depend", "build_export_depend", "exec_depend")
-
-Problems = list[tuple[int, str]]
 
 
 def display_path(path: Path) -> str:
@@ -66,33 +50,6 @@ def display_path(path: Path) -> str:
     except (OSError, ValueError):
         return str(path)
     return str(path) if relative.startswith("..") else relative
-
-
-def _known_attributes(package_format: int) -> dict[str, tuple[str, ...]]:
-    depend_attrs = _VERSION_ATTRS + (("condition",) if package_format > 2 else ())
-    known: dict[str, tuple[str, ...]] = {
-        "name": (),
-        "version": ("compatibility",),
-        "description": (),
-        "maintainer": ("email",),
-        "license": ("file",) if package_format > 2 else (),
-        "url": ("type",),
-        "author": ("email",),
-        "conflict": depend_attrs,
-        "replace": depend_attrs,
-        "export": (),
-    }
-    for tag in DEPEND_TAGS[package_format]:
-        known[tag] = depend_attrs
-    if package_format > 2:
-        known["group_depend"] = ("condition",)
-        known["member_of_group"] = ("condition",)
-    return known
-
-
-def _line(node: etree._Element, default: int) -> int:
-    line = node.sourceline
-    return line if isinstance(line, int) and line > 0 else default
 
 
 def _text(node: etree._Element) -> str:
@@ -108,7 +65,7 @@ def _holds(node: etree._Element, problems: Problems) -> bool:
     try:
         return evaluate_condition(condition)
     except ConditionSyntaxError as exc:
-        problems.append((_line(node, 1), f"invalid condition {condition!r}: {exc}"))
+        problems.append((source_line(node, 1), f"invalid condition {condition!r}: {exc}"))
         return False
 
 
@@ -128,37 +85,8 @@ def _check_entities(root: etree._Element, data: bytes, problems: Problems) -> No
             message = f"the DOCTYPE declares entities ({', '.join(names)}); {_NO_ENTITIES}"
             problems.append((_doctype_line(data), message))
     for node in root.iter(etree.Entity):
-        problems.append((_line(node, 1), f"entity {node.text} is not expanded; write the text"))
-
-
-def _check_tags(
-    root: etree._Element, package_format: int, problems: Problems
-) -> list[etree._Element]:
-    """The element children of <package>, checking tags, attributes and nesting."""
-    known = _known_attributes(package_format)
-    elements = [child for child in root if isinstance(child.tag, str)]
-    for key in map(str, root.attrib):
-        if key != "format" and not key.startswith("{"):
-            problems.append((_line(root, 1), f"<package> does not take attribute {key!r}"))
-    for node in elements:
-        line = _line(node, 1)
-        tag = str(node.tag)
-        if tag not in known:
-            message = f"unknown tag <{tag}> for format {package_format}"
-            if tag == "run_depend" and package_format >= 2:
-                message += " (use <exec_depend> instead of <run_depend> from format 2 on)"
-            elif tag in DEPEND_TAGS[2] and package_format < 2:
-                message += f' (<{tag}> needs <package format="2">, or use <run_depend>)'
-            problems.append((line, message))
-            continue
-        for attribute in map(str, node.attrib):
-            if attribute not in known[tag] and not attribute.startswith("{"):
-                problems.append((line, f"<{tag}> does not take attribute {attribute!r}"))
-        children = [str(child.tag) for child in node if isinstance(child.tag, str)]
-        if children and tag not in ("description", "export"):
-            listed = ", ".join(f"<{child}>" for child in children)
-            problems.append((line, f"<{tag}> must not contain elements ({listed})"))
-    return elements
+        message = f"entity {node.text} is not expanded; write the text"
+        problems.append((source_line(node, 1), message))
 
 
 def _single(
@@ -169,7 +97,7 @@ def _single(
         problems.append((root_line, f"missing <{tag}>"))
         return None
     for extra in nodes[1:]:
-        problems.append((_line(extra, root_line), f"more than one <{tag}>"))
+        problems.append((source_line(extra, root_line), f"more than one <{tag}>"))
     return nodes[0]
 
 
@@ -180,7 +108,7 @@ def _people(
     for node in elements:
         if node.tag != tag:
             continue
-        name, email, line = _text(node), node.get("email"), _line(node, 1)
+        name, email, line = _text(node), node.get("email"), source_line(node, 1)
         if email is None and email_required:
             problems.append((line, f"<{tag}> {name!r} has no email attribute"))
         elif email is not None and not _EMAIL.match(email):
@@ -198,7 +126,7 @@ def _dependencies(
         tag = str(node.tag)
         if tag not in tags:
             continue
-        line = _line(node, 1)
+        line = source_line(node, 1)
         dep_name = _text(node)
         if not dep_name:
             problems.append((line, f"empty <{tag}>"))
@@ -224,14 +152,14 @@ def _dependencies(
 def _build_type(elements: list[etree._Element], problems: Problems) -> str:
     exports = [node for node in elements if node.tag == "export"]
     for extra in exports[1:]:
-        problems.append((_line(extra, 1), "more than one <export>"))
+        problems.append((source_line(extra, 1), "more than one <export>"))
     if not exports:
         return "catkin"
     types = [
         node for node in exports[0] if node.tag == "build_type" and _holds(node, problems)
     ]
     for extra in types[1:]:
-        problems.append((_line(extra, 1), "more than one <build_type> applies"))
+        problems.append((source_line(extra, 1), "more than one <build_type> applies"))
     return _text(types[0]) if types and _text(types[0]) else "catkin"
 
 
@@ -252,7 +180,7 @@ def _manifest(path: Path, data: bytes, problems: Problems) -> PackageManifest | 
     if root is None:  # pragma: no cover - lxml raises for empty documents
         problems.append((1, "malformed XML: no root element"))
         return None
-    root_line = _line(root, 1)
+    root_line = source_line(root, 1)
     if root.tag != "package":
         problems.append((root_line, f"the root element is <{root.tag}>, expected <package>"))
         return None
@@ -262,11 +190,11 @@ def _manifest(path: Path, data: bytes, problems: Problems) -> PackageManifest | 
     package_format = int(raw_format) if raw_format in ("1", "2", "3") else 3
     if raw_format not in ("1", "2", "3"):
         problems.append((root_line, f"format {raw_format!r} is not one of 1, 2, 3"))
-    elements = _check_tags(root, package_format, problems)
+    elements = check_tags(root, package_format, problems)
 
     name_node = _single(elements, "name", root_line, problems)
     name = _text(name_node) if name_node is not None else ""
-    name_line = _line(name_node, root_line) if name_node is not None else root_line
+    name_line = source_line(name_node, root_line) if name_node is not None else root_line
     if name_node is not None and not name:
         problems.append((name_line, "<name> is empty"))
     elif name and not _NAME.match(name):
@@ -277,7 +205,7 @@ def _manifest(path: Path, data: bytes, problems: Problems) -> PackageManifest | 
     version = _text(version_node) if version_node is not None else ""
     if version_node is not None and not _VERSION.match(version):
         problems.append(
-            (_line(version_node, root_line), f"version {version!r} is not X.Y.Z (e.g. 0.1.0)")
+            (source_line(version_node, root_line), f"version {version!r} is not X.Y.Z (e.g. 0.1.0)")
         )
 
     description_node = _single(elements, "description", root_line, problems)
@@ -285,7 +213,7 @@ def _manifest(path: Path, data: bytes, problems: Problems) -> PackageManifest | 
     if description_node is not None:
         description = " ".join("".join(map(str, description_node.itertext())).split())
         if not description:
-            problems.append((_line(description_node, root_line), "<description> is empty"))
+            problems.append((source_line(description_node, root_line), "<description> is empty"))
 
     maintainers = _people(elements, "maintainer", problems, email_required=True)
     if not maintainers:
@@ -298,7 +226,7 @@ def _manifest(path: Path, data: bytes, problems: Problems) -> PackageManifest | 
         if node.tag == "license":
             licenses.append(_text(node))
             if not licenses[-1]:
-                problems.append((_line(node, root_line), "<license> is empty"))
+                problems.append((source_line(node, root_line), "<license> is empty"))
     if not licenses:
         problems.append((root_line, "no <license> (e.g. <license>BSD</license>)"))
 
