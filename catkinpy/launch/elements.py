@@ -40,6 +40,16 @@ def parse_file(path: Path, included_from: Origin | None) -> Element:
 
 def parse_bytes(data: bytes, path: Path, included_from: Origin | None = None) -> Element:
     where = f" (included from {included_from})" if included_from else ""
+    doctype = data.upper().find(b"<!DOCTYPE")
+    if doctype >= 0:
+        # libxml2 expands internal entities in attribute values whatever the
+        # parser options say; launch files never need a DTD, so none is read.
+        line = data.count(b"\n", 0, doctype) + 1
+        raise LaunchError(
+            f"{path}:{line}: <!DOCTYPE> (DTD and entity "
+            f"declarations) is not allowed in launch files{where}",
+            hint="remove the <!DOCTYPE ...> declaration and write values out",
+        )
     try:
         root = etree.fromstring(data, _parser())
     except etree.XMLSyntaxError as error:

@@ -36,8 +36,13 @@ from catkinpy.launch.substitutions import (
     SubstitutionContext,
     SubstitutionError,
     resolve,
+    substitution_hint,
 )
 
+ARG_HINT = (
+    "declare each <arg> once per file or group; an arg set from outside needs default=, "
+    "not value="
+)
 LOCAL_ADDRESSES = ("localhost", "127.0.0.1", "::1")
 
 
@@ -89,7 +94,7 @@ class _Loader:
         except ArgMissing as missing:
             raise self.missing_arg(missing.name, scope, element) from None
         except SubstitutionError as error:
-            raise self.error(scope, element, str(error)) from None
+            raise self.error(scope, element, str(error), substitution_hint(str(error))) from None
 
     def attr(self, element: Element, name: str, scope: Scope) -> str | None:
         raw = element.get(name)
@@ -112,7 +117,9 @@ class _Loader:
         return lambda message: self.error(scope, element, message)
 
     def missing_arg(self, name: str, scope: Scope, element: Element) -> LaunchError:
-        if scope.included_from is None:
+        if name not in scope.declared:
+            hint = f'declare it first with <arg name="{name}" default="..."/>'
+        elif scope.included_from is None:
             hint = f"pass it on the command line as {name}:=VALUE, or give the <arg> a default"
         else:
             hint = f"pass it from the <include> with <arg name=\"{name}\" value=\"...\"/>"
@@ -126,14 +133,18 @@ class _Loader:
         """roslaunch's if/unless test, done before anything else of a tag."""
         if_text, unless_text = element.get("if"), element.get("unless")
         if if_text is not None and unless_text is not None:
-            raise self.error(scope, element, "cannot set both 'if' and 'unless' on the same tag")
+            raise self.error(scope, element, "cannot set both 'if' and 'unless' on the same tag",
+                             "keep one of them; unless=\"X\" is if=\"not X\"")
         for label, raw, wanted in (("if", if_text, True), ("unless", unless_text, False)):
             if raw is not None:
                 value = self.resolve(raw, scope, element)
                 try:
                     return parse_condition(value) == wanted
                 except ValueError as error:
-                    raise self.error(scope, element, f"{label}=\"{raw}\": {error}") from None
+                    raise self.error(
+                        scope, element, f"{label}=\"{raw}\": {error}",
+                        f"write {label}=\"true\" or {label}=\"false\" (or an $(arg) holding one)",
+                    ) from None
         return True
 
     def bool_attr(self, element: Element, name: str, scope: Scope, default: bool) -> bool:
@@ -196,7 +207,7 @@ class _Loader:
         try:
             scope.declare_arg(name, value, default)
         except ScopeError as error:
-            raise self.error(scope, element, str(error)) from None
+            raise self.error(scope, element, str(error), ARG_HINT) from None
         if scope is self.root_scope:
             self.plan.args.append(ArgDeclaration(name, default, value, doc))
 

@@ -183,3 +183,18 @@ def _eval(expression: str, ctx: SubstitutionContext) -> str:
         return evaluate(expression, arg_value, functions, passthrough=(SubstitutionError,))
     except EvalError as error:
         raise SubstitutionError(str(error)) from None
+
+
+def substitution_hint(message: str) -> str:
+    """What to do about a substitution error, by its kind."""
+    if "environment variable" in message:
+        return "set the variable (export NAME=...) or use $(optenv NAME default)"
+    if "$(find" in message:
+        return "check the package name; `catkinpy list` shows the packages found"
+    if "eval" in message:
+        return (
+            "$(eval) takes a Python-like expression of args, numbers, strings, and/or/not, "
+            "comparisons and the calls arg(), find(), env(), optenv(), anon(), dirname()"
+        )
+    return "substitutions are $(arg NAME), $(find PKG), $(env VAR), $(optenv VAR [default]), "\
+        "$(anon NAME), $(dirname) and a whole-attribute $(eval EXPR)"

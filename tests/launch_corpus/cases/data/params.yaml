@@ -1,0 +1,3 @@
+from_file:
+  gain: 0.5
+  name: camera

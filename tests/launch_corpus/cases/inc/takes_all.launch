@@ -1,0 +1,4 @@
+<launch>
+  <arg name="alpha"/>
+  <param name="alpha" value="$(arg alpha)"/>
+</launch>

@@ -1,0 +1,3 @@
+<launch>
+  <arg name="constant" value="1"/>
+</launch>

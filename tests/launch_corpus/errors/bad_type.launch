@@ -1,0 +1,3 @@
+<launch>
+  <param name="p" type="int" value="abc"/>
+</launch>

@@ -1,0 +1,3 @@
+<launch>
+  <param name="p" value="$(env CATKINPY_SURELY_UNSET)"/>
+</launch>

@@ -1,0 +1,3 @@
+<launch>
+  <param name="p" value="$(eval open('/etc/passwd'))"/>
+</launch>

@@ -1,0 +1,3 @@
+<launch>
+  <param name="p" value="$(eval __import__('os').getcwd())"/>
+</launch>

@@ -1,0 +1,3 @@
+<launch>
+  <param name="p" value="$(eval 10**10**10)"/>
+</launch>

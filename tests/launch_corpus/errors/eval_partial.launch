@@ -1,0 +1,3 @@
+<launch>
+  <param name="p" value="x $(eval 1 + 1)"/>
+</launch>

@@ -1,0 +1,3 @@
+<launch>
+  <param name="p" value="1" if="true" unless="false"/>
+</launch>

@@ -1,0 +1,3 @@
+<launch>
+  <include file="$(dirname)/no_such_file.launch"/>
+</launch>

@@ -1,0 +1,3 @@
+<launch>
+  <node pkg="demo_pkg" type="talker"/>
+</launch>

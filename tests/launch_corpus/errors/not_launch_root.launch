@@ -1,0 +1,3 @@
+<package>
+  <name>x</name>
+</package>

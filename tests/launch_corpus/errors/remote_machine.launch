@@ -1,0 +1,3 @@
+<launch>
+  <machine name="robot" address="robot.example.com"/>
+</launch>

@@ -1,0 +1,4 @@
+<launch>
+  <arg name="robot"/>
+  <param name="robot" value="$(arg robot)"/>
+</launch>

@@ -1,0 +1,3 @@
+<launch>
+  <test test-name="t" pkg="demo_pkg" type="talker"/>
+</launch>

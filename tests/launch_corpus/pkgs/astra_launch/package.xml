@@ -1,0 +1,9 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>astra_launch</name>
+  <version>0.0.0</version>
+  <description>Test package astra_launch for the launch corpus</description>
+  <maintainer email="test@example.com">test</maintainer>
+  <license>BSD</license>
+  <buildtool_depend>catkin</buildtool_depend>
+</package>

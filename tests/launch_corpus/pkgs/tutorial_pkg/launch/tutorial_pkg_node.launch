@@ -1,0 +1,7 @@
+<launch>
+
+<node pkg="tutorial_pkg" type="tutorial_pkg_node" name="tutorial_pkg_node" output="screen">
+
+</node>
+
+</launch>

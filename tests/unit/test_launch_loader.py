@@ -1,0 +1,155 @@
+"""Launch semantics the --dump-params/--nodes corpus cannot show: remaps,
+env, node attributes, anon names, clear_params, rosparam commands, files."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from catkinpy.errors import LaunchError
+from catkinpy.launch import dump
+from catkinpy.launch.loader import load_launch, parse_cli_args
+from catkinpy.launch.plan import LaunchPlan
+
+CORPUS = Path(__file__).resolve().parent.parent / "launch_corpus"
+
+
+def find(package: str) -> Path:
+    path = CORPUS / "pkgs" / package
+    if not path.is_dir():
+        raise LookupError(package)
+    return path
+
+
+def load_text(tmp_path: Path, xml: str, *args: str, name: str = "t.launch") -> LaunchPlan:
+    path = tmp_path / name
+    path.write_text(xml)
+    return load_launch(path, list(args), find, environ={"HOME": "/home/learner"})
+
+
+def test_remaps_and_env_flow_to_later_nodes_and_later_remap_replaces() -> None:
+    plan = load_launch(CORPUS / "cases" / "remaps_env.launch", [], find, environ={})
+    first, second, third = plan.nodes
+    assert first.remaps == (("image", "/camera/rgb/image_raw"), ("chatter", "talk"))
+    assert first.env == (("GLOBAL_ENV", "g"), ("NODE_ENV", "n"))
+    assert second.remaps == (("image", "/other/image"), ("scan", "/base_scan"))
+    assert second.env == (("GLOBAL_ENV", "g"),)
+    assert third.remaps == (("image", "/other/image"),)
+    assert third.launch_prefix == "nice -n 5"
+
+
+def test_args_output_in_roslaunch_format() -> None:
+    """Checked against `roslaunch --args /grp/second remaps_env.launch`:
+    ROS_NAMESPACE="/grp" GLOBAL_ENV="g" <exe> --flag value _rate:=5
+    image:=/other/image scan:=/base_scan __name:=second"""
+    plan = load_launch(CORPUS / "cases" / "remaps_env.launch", [], find, environ={})
+    text = dump.node_args(plan, "/grp/second", lambda node: ["EXE"], {})
+    assert text == (
+        'ROS_NAMESPACE="/grp" GLOBAL_ENV="g" EXE --flag value _rate:=5 '
+        "image:=/other/image scan:=/base_scan __name:=second\n"
+    )
+    third = dump.node_args(plan, "third", lambda node: ["EXE"], {"GLOBAL_ENV": "g"})
+    assert third == "nice -n 5 EXE image:=/other/image __name:=third\n"
+
+
+def test_args_of_unknown_node_lists_the_names() -> None:
+    plan = load_launch(CORPUS / "cases" / "remaps_env.launch", [], find, environ={})
+    with pytest.raises(LaunchError) as caught:
+        dump.node_args(plan, "/nope", lambda node: ["EXE"], {})
+    assert "cannot find node named [/nope]" in caught.value.message
+    assert "* /grp/second" in caught.value.details
+
+
+def test_node_attributes() -> None:
+    plan = load_launch(CORPUS / "cases" / "node_attrs.launch", [], find, environ={})
+    screen, needed, cleared = plan.nodes
+    assert (screen.output, screen.respawn, screen.respawn_delay) == ("screen", True, 2.5)
+    assert (needed.required, needed.cwd, needed.machine, needed.output) == (
+        True, "node", "local", "log",
+    )  # fmt: skip
+    assert cleared.clear_params and plan.clear_params == ["/space/cleared/"]
+    assert cleared.full_name == "/space/cleared"
+
+
+def test_anon_same_id_same_name(tmp_path: Path) -> None:
+    plan = load_text(
+        tmp_path,
+        '<launch><node pkg="demo_pkg" type="talker" name="$(anon cam)"/>'
+        '<param name="who" value="$(anon cam)"/>'
+        '<node pkg="demo_pkg" type="talker" name="$(anon other)"/></launch>',
+    )
+    first, second = plan.nodes
+    assert first.name.startswith("cam_") and second.name.startswith("other_")
+    assert plan.param_values()["/who"] == first.name
+
+
+def test_rosparam_dump_and_delete_are_commands_not_params() -> None:
+    plan = load_launch(CORPUS / "cases" / "rosparam.launch", [], find, environ={})
+    assert [(c.command, c.param) for c in plan.rosparam_commands] == [
+        ("dump", "/"), ("delete", "/gone"),
+    ]  # fmt: skip
+
+
+def test_binfile_is_bytes_and_node_params_are_relative(tmp_path: Path) -> None:
+    (tmp_path / "blob.bin").write_bytes(b"\x00\x01")
+    plan = load_text(
+        tmp_path,
+        '<launch><param name="g" value="1"/><node pkg="demo_pkg" type="talker" name="n">'
+        '<param name="blob" binfile="$(dirname)/blob.bin"/>'
+        '<rosparam>{a: {b: 2}}</rosparam></node></launch>',
+    )
+    node = plan.nodes[0]
+    assert plan.node_params(node) == {"blob": b"\x00\x01", "a/b": 2}
+    assert plan.global_params() == {"/g": 1}
+
+
+def test_files_in_load_order(tmp_path: Path) -> None:
+    plan = load_launch(CORPUS / "cases" / "tutorial_2.launch", [], find, environ={"HOME": "/h"})
+    assert dump.file_list(plan).splitlines() == [
+        str(CORPUS / "cases" / "tutorial_2.launch"),
+        str(CORPUS / "pkgs/tutorial_pkg/launch/tutorial_2.launch"),
+        str(CORPUS / "pkgs/astra_launch/launch/astra.launch"),
+        str(CORPUS / "pkgs/tutorial_pkg/launch/tutorial_pkg_node.launch"),
+        str(CORPUS / "pkgs/tutorial_pkg/launch/image_saver.launch"),
+    ]
+
+
+def test_command_line_arg_not_declared_warns(tmp_path: Path) -> None:
+    plan = load_text(tmp_path, '<launch><arg name="a" default="1"/></launch>', "b:=2")
+    assert plan.warnings == [f"{tmp_path / 't.launch'}: arg 'b' given on the command line "
+                             "is not declared by the file"]
+
+
+def test_cli_args_must_be_name_value() -> None:
+    assert parse_cli_args(["a:=1", "b:=x:=y", "c:="]) == {"a": "1", "b": "x:=y", "c": ""}
+    with pytest.raises(LaunchError):
+        parse_cli_args(["nonsense"])
+
+
+def test_include_cycle_is_an_error(tmp_path: Path) -> None:
+    with pytest.raises(LaunchError) as caught:
+        load_text(tmp_path, '<launch><include file="$(dirname)/t.launch"/></launch>')
+    assert "nested more than" in caught.value.message
+    assert "included from" in caught.value.message
+
+
+def test_duplicate_node_from_an_include_names_both_places(tmp_path: Path) -> None:
+    (tmp_path / "inner.launch").write_text(
+        '<launch>\n<node pkg="demo_pkg" type="talker" name="n"/>\n</launch>'
+    )
+    with pytest.raises(LaunchError) as caught:
+        load_text(tmp_path, '<launch>\n<node pkg="demo_pkg" type="talker" name="n"/>\n'
+                            '<include file="$(dirname)/inner.launch"/>\n</launch>')
+    message = caught.value.message
+    inner, outer = tmp_path / "inner.launch", tmp_path / "t.launch"
+    assert message.startswith(f"{inner}:2 included from {outer}:3")
+    assert f"at {tmp_path / 't.launch'}:2" in message
+
+
+def test_entities_are_not_expanded(tmp_path: Path) -> None:
+    xml = ('<?xml version="1.0"?><!DOCTYPE launch [<!ENTITY x "expanded">]>'
+           '<launch><param name="p" value="a&x;b"/></launch>')
+    with pytest.raises(LaunchError) as caught:
+        load_text(tmp_path, xml)
+    assert caught.value.message.startswith(f"{tmp_path / 't.launch'}:1: <!DOCTYPE>")
