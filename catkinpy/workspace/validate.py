@@ -4,8 +4,8 @@ Every problem of every package is collected and raised as one BuildError,
 each as a `file:line: message` detail. `check_sources` is separate so that
 the build can compile the node sources of packages in parallel (`-j`).
 
-A dependency is satisfied by a workspace package, a name in `known` (the
-bundled packages), one of `known_ros_packages()`, or an installed Python package
+A dependency is satisfied by a workspace package, a name in `known`, one of
+`known_ros_packages()` (which include the bundled packages), or an installed Python package
 of that name (found with importlib.util.find_spec, which does not import it;
 rosdep keys `python3-foo` are looked up as `foo`).
 """
@@ -59,8 +59,13 @@ _HINTS = {
 
 
 def known_ros_packages() -> set[str]:
-    """The ROS package names every catkinpy installation satisfies."""
-    return set(_ROS2_RUNTIME | _BUILD_TOOLS)
+    """The ROS package names every catkinpy installation satisfies: its ROS 2
+    runtime, build-system names with nothing to do, and the bundled packages."""
+    from catkinpy.resources import bundled_dir
+    from catkinpy.workspace.discovery import scan_packages
+
+    bundled, _ = scan_packages(bundled_dir(), bundled=True)
+    return set(_ROS2_RUNTIME | _BUILD_TOOLS) | {package.name for package in bundled}
 
 
 @lru_cache(maxsize=1024)
@@ -181,8 +186,9 @@ def validate_packages(
     packages: Sequence[Package], known: set[str], *, sources: bool = True
 ) -> None:
     """Check `packages` (a workspace's) before a build; raises one BuildError
-    listing every problem. `known` names the packages outside the workspace
-    (the bundled ones; `known_ros_packages()` are always accepted). With
+    listing every problem. `known` names further packages outside
+    `packages` (e.g. the rest of the workspace); `known_ros_packages()` are
+    always accepted. With
     `sources=False` the node sources are left to `check_sources`."""
     available = {package.name for package in packages} | set(known) | known_ros_packages()
     problems: list[tuple[str, str]] = []

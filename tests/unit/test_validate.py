@@ -55,6 +55,7 @@ def test_a_good_workspace_passes(ws: Path) -> None:
 def test_known_ros_packages() -> None:
     known = known_ros_packages()
     assert {"rclpy", "std_msgs", "sensor_msgs", "std_srvs", "catkin", "roscpp", "rospy"} <= known
+    assert {"astra_launch", "image_view", "rosbot_description"} <= known
 
 
 def test_rep_144_names(ws: Path) -> None:
@@ -89,10 +90,11 @@ def test_missing_dependency_names_the_package_asking_and_the_line(ws: Path) -> N
     assert error.hint is not None and "remove the tag" in error.hint
 
 
-def test_bundled_names_come_from_known(ws: Path) -> None:
-    packages = discover(ws, package_files("a", depends=["image_view"]))
-    assert "image_view" in problems(packages, set()).details[0]
-    validate_packages(packages, {"image_view"})
+def test_known_names_and_bundled_packages_are_accepted(ws: Path) -> None:
+    packages = discover(ws, package_files("a", depends=["elsewhere", "image_view"]))
+    [problem] = problems(packages, set()).details
+    assert "'elsewhere'" in problem
+    validate_packages(packages, {"elsewhere"})
 
 
 def test_importable_packages_without_importing_them() -> None:
