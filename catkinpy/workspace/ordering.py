@@ -1,10 +1,12 @@
 """Build order and package selection (`make --pkg`, `--only-pkg-with-deps`).
 
-The order is colcon-core's: a package comes after every workspace package it
-depends on, and among the packages ready at a step the alphabetically first
-goes next, so the order never depends on the file system. Every dependency
-tag counts except `<doc_depend>`; dependencies outside the workspace do not
-take part in ordering.
+The order is catkin_make's (catkin_pkg's topological_order, checked against
+it): a package comes after every workspace package it depends on, and of the
+packages ready at each step the alphabetically first goes next, so the order
+never depends on the file system. (colcon-core takes all ready packages of a
+round at once, alphabetically; the two differ only in how independent chains
+interleave.) Every dependency tag counts except `<doc_depend>`; dependencies
+outside the workspace do not take part in ordering.
 """
 
 from __future__ import annotations

@@ -36,14 +36,16 @@ def test_independent_packages_are_alphabetical() -> None:
 
 
 def test_dependencies_come_first_and_ready_ones_alphabetically() -> None:
-    # z is ready early but only b is picked first; a waits for z.
+    # b and z are ready at once; a waits for z, c for a.
     packages = (package("a", "z"), package("b"), package("z", "rclpy"), package("c", "a"))
     assert order(*packages) == ["b", "z", "a", "c"]
 
 
-def test_alphabetical_pick_at_each_step_like_colcon() -> None:
+def test_one_alphabetical_pick_at_each_step_like_catkin() -> None:
     # After b, both a (was waiting for b) and c are ready: a goes first.
-    assert order(package("a", "b"), package("b"), package("c")) == ["b", "a", "c"]
+    # catkin_pkg.topological_order gives the same for this workspace.
+    packages = (package("a", "b"), package("b"), package("c"), package("d", "c", "a"))
+    assert order(*packages) == ["b", "a", "c", "d"]
 
 
 def test_outside_and_doc_dependencies_do_not_order() -> None:
