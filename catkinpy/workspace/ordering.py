@@ -5,8 +5,11 @@ it): a package comes after every workspace package it depends on, and of the
 packages ready at each step the alphabetically first goes next, so the order
 never depends on the file system. (colcon-core takes all ready packages of a
 round at once, alphabetically; the two differ only in how independent chains
-interleave.) Every dependency tag counts except `<doc_depend>`; dependencies
-outside the workspace do not take part in ordering.
+interleave.) Every dependency tag counts except `<doc_depend>` (catkin only
+orders by build-time tags, so two packages that merely `<exec_depend>` on each
+other are a cycle here and not in catkin; `<depend>`, what learners write,
+behaves the same in both). Dependencies outside the workspace do not take
+part in ordering.
 """
 
 from __future__ import annotations
