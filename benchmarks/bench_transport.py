@@ -21,6 +21,7 @@ import os
 import statistics
 import subprocess
 import sys
+import tempfile
 import time
 from collections.abc import Sequence
 from pathlib import Path
@@ -30,11 +31,13 @@ REPO = Path(__file__).resolve().parent.parent
 if str(REPO) not in sys.path:
     sys.path.insert(0, str(REPO))
 
+from benchmarks.results import Result, baseline_seconds, catkinpy_argv, repeat_count  # noqa: E402
 from catkinpy.ros.process import PROFILE_VARS, node_environment  # noqa: E402
 
 # Outside the tests' domains (1..100), still clear of ephemeral ports.
 BENCH_DOMAIN = "101"
 SLOW_S = 1.0
+RANGES = ("LOCALHOST", "SUBNET")
 SELF = str(Path(__file__).resolve())
 # `--profile PATH`: measure another profile than the shipped one (tuning).
 _profile_override: list[str] = []
@@ -238,36 +241,112 @@ def _fmt(summary: dict[str, float], unit: float = 1.0, suffix: str = "s") -> str
     )
 
 
-def run(tries: int = 20, frames: int = 150) -> dict[str, Any]:
-    """Measure both cases with and without the profile; print and return figures."""
+def measure_all(tries: int, frames: int) -> dict[str, Any]:
+    """Both cases with and without the profile; prints a table of figures."""
     figures: dict[str, Any] = {}
-    for discovery_range in ("LOCALHOST", "SUBNET"):
+    for discovery_range in RANGES:
         for with_profile in (False, True):
             label = f"discovery {discovery_range} {'profile' if with_profile else 'default'}"
             result = measure_discovery(with_profile, discovery_range, tries)
             figures[label] = result
             print(
-                f"{label:36} node: {_fmt(result['node'])}\n{'':36} first msg: "
+                f"    {label:32} node: {_fmt(result['node'])}\n    {'':32} first msg: "
                 f"{_fmt(result['message'])}  slow(>{SLOW_S:.0f}s) {result['slow']}/{tries}"
                 f" failed {result['failures']}",
                 flush=True,
             )
     for with_profile in (False, True) if frames else ():
-        label = f"latency 640x480 rgb8 30Hz {'profile' if with_profile else 'default'}"
+        label = f"latency {'profile' if with_profile else 'default'}"
         result = measure_latency(with_profile, frames)
         figures[label] = result
-        print(f"{label:36} {_fmt(result, 1.0, 'ms')} ({int(result['frames'])} frames)", flush=True)
-    if frames:
-        base = figures["latency 640x480 rgb8 30Hz default"]["median"]
-        tuned = figures["latency 640x480 rgb8 30Hz profile"]["median"]
-        print(f"latency median ratio default/profile: {base / tuned:.1f}x", flush=True)
+        print(
+            f"    {label:32} 640x480 rgb8 30 Hz: {_fmt(result, 1.0, 'ms')}"
+            f" ({int(result['frames'])} frames)",
+            flush=True,
+        )
     return figures
+
+
+def measure_run_start(repeat: int) -> tuple[float, float]:
+    """Median seconds from spawning to a node's first line: `catkinpy run PKG
+    EXE`, and `python node.py` for comparison."""
+    with tempfile.TemporaryDirectory(prefix="catkinpy-bench-run-") as tmp:
+        pkg = Path(tmp) / "ws" / "src" / "bench_pkg"
+        (pkg / "src").mkdir(parents=True)
+        (pkg / "package.xml").write_text(
+            '<?xml version="1.0"?>\n<package format="2">\n  <name>bench_pkg</name>\n'
+            "  <version>0.0.0</version>\n  <description>bench</description>\n"
+            '  <maintainer email="learner@example.com">learner</maintainer>\n'
+            "  <license>BSD</license>\n</package>\n"
+        )
+        (pkg / "CMakeLists.txt").write_text(
+            "project(bench_pkg)\nadd_executable(first_line src/first_line.py)\n"
+        )
+        node = pkg / "src" / "first_line.py"
+        node.write_text("import time\nprint(time.time(), flush=True)\n")
+        env = node_environment(dict(os.environ))
+
+        def first_line(argv: Sequence[str], run_env: dict[str, str] | None) -> float:
+            started = time.time()
+            out = subprocess.run(
+                list(argv), cwd=pkg, env=run_env, capture_output=True, text=True, check=True
+            )
+            return float(out.stdout.split()[0]) - started
+
+        runs = [first_line([*catkinpy_argv(), "run", "bench_pkg", "first_line"], None)
+                for _ in range(repeat)]
+        plain = [first_line([sys.executable, str(node)], env) for _ in range(repeat)]
+        return statistics.median(runs), statistics.median(plain)
+
+
+def run(tries: int | None = None, frames: int = 150) -> list[Result]:
+    """Measure and return the figures with their targets (python -m benchmarks)."""
+    tries = tries or repeat_count(20)
+    figures = measure_all(tries, frames)
+    results: list[Result] = []
+    for discovery_range in RANGES:
+        default = figures[f"discovery {discovery_range} default"]
+        tuned = figures[f"discovery {discovery_range} profile"]
+        if not tuned["message"]:
+            continue
+        results.append(
+            Result(
+                f"discovery {discovery_range.lower()}, p90",
+                tuned["message"]["p90"],
+                limit=1.0,
+                note=f"median {tuned['message']['median']:.3f} max {tuned['message']['max']:.3f}"
+                f" slow {tuned['slow']}/{tries}; without profile: p90 "
+                f"{default['message'].get('p90', 0):.3f} max {default['message'].get('max', 0):.3f}"
+                f" slow {default['slow']}/{tries}",
+            )
+        )
+    if frames:
+        default, tuned = figures["latency default"], figures["latency profile"]
+        results.append(
+            Result(
+                "image latency (900 KB, 30 Hz), median",
+                tuned["median"] / 1000,
+                limit=0.008,
+                note=f"p99 {tuned['p99']:.1f} ms; without profile: median "
+                f"{default['median']:.1f} ms p99 {default['p99']:.1f} ms",
+            )
+        )
+    with_catkinpy, plain = measure_run_start(repeat_count(10))
+    results.append(
+        Result(
+            "catkinpy run -> node's first line",
+            with_catkinpy,
+            ratio_limit=6.0,
+            note=f"python node.py: {plain * 1000:.0f} ms",
+        )
+    )
+    return results
 
 
 def main(argv: Sequence[str]) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0] if __doc__ else None)
     parser.add_argument("--role", nargs="+")
-    parser.add_argument("--tries", type=int, default=20)
+    parser.add_argument("--tries", type=int, default=None)
     parser.add_argument("--frames", type=int, default=150)
     parser.add_argument("--profile", help="a Fast DDS profile to compare instead of catkinpy's")
     parser.add_argument("--discovery-only", action="store_true")
@@ -283,8 +362,10 @@ def main(argv: Sequence[str]) -> int:
         elif role == "latency":
             _role_latency(int(rest[0]))
         return 0
-    run(options.tries, 0 if options.discovery_only else options.frames)
-    return 0
+    from benchmarks.__main__ import report
+
+    results = run(options.tries, 0 if options.discovery_only else options.frames)
+    return 0 if report(results, baseline_seconds()) else 1
 
 
 if __name__ == "__main__":
