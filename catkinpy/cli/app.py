@@ -60,6 +60,9 @@ COMMAND_MODULES: list[str] = [
 
 
 def _register_all() -> None:
+    from catkinpy.cli import fast_params  # keeps pydantic out of argument parsing
+
+    fast_params.install()
     for name in COMMAND_MODULES:
         module = importlib.import_module(f"catkinpy.cli.{name}")
         module.register(app)

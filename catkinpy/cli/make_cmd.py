@@ -11,7 +11,7 @@ from typing import TYPE_CHECKING
 import typer
 
 if TYPE_CHECKING:
-    from catkinpy.workspace.model import Package
+    from catkinpy.workspace.build import PackageResult
 
 _RULE = "-- ~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~"
 
@@ -20,8 +20,7 @@ def _progress(step: int, steps: int) -> str:
     return f"[{100 * step // max(steps, 1):3d}%]"
 
 
-def _executables(package: Package) -> str:
-    names = [exe.name for exe in package.executables]
+def _executables(names: Sequence[str]) -> str:
     if not names:
         return ""
     label = "executable" if len(names) == 1 else "executables"
@@ -40,18 +39,18 @@ class _PrintingReporter:
             sys.stderr.flush()
             self._waited = True
 
-    def order(self, packages: Sequence[Package]) -> None:
-        lines = [_RULE, f"-- ~~  traversing {len(packages)} packages in topological order:"]
-        lines += [f"-- ~~  - {pkg.name}" for pkg in packages]
+    def order(self, names: Sequence[str]) -> None:
+        lines = [_RULE, f"-- ~~  traversing {len(names)} packages in topological order:"]
+        lines += [f"-- ~~  - {name}" for name in names]
         lines.append(_RULE)
         print("\n".join(lines))
 
-    def checked(self, package: Package, step: int, steps: int) -> None:
-        print(f"{_progress(step, steps)} Checked {package.name}")
+    def checked(self, name: str, step: int, steps: int) -> None:
+        print(f"{_progress(step, steps)} Checked {name}")
 
-    def built(self, package: Package, step: int, steps: int, unchanged: bool) -> None:
-        detail = " (unchanged)" if unchanged else _executables(package)
-        print(f"{_progress(step, steps)} Built {package.name}{detail}")
+    def built(self, result: PackageResult, step: int, steps: int) -> None:
+        detail = " (unchanged)" if result.unchanged else _executables(result.executables)
+        print(f"{_progress(step, steps)} Built {result.name}{detail}")
 
     def note(self, text: str) -> None:
         print(f"-- {text}")

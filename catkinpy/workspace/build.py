@@ -23,9 +23,11 @@ from catkinpy.errors import BuildError, WorkspaceError
 from catkinpy.workspace.build_lock import build_lock
 from catkinpy.workspace.build_state import (
     BuildState,
+    PackageRecord,
     environment_fingerprint,
     load_state,
     package_fingerprint,
+    package_folders,
     save_state,
 )
 from catkinpy.workspace.devel_space import RELAY_TEMPLATE, SETUP_TEMPLATES, DevelSettings
@@ -42,8 +44,9 @@ class MakeOptions:
 
 @dataclass(frozen=True)
 class PackageResult:
-    package: Package
+    name: str
     unchanged: bool
+    executables: tuple[str, ...]
     relays: tuple[Path, ...]
 
 
@@ -65,12 +68,12 @@ class MakeReporter(Protocol):
     def waiting(self) -> None:
         """Another make holds the workspace lock; this one waits."""
 
-    def order(self, packages: Sequence[Package]) -> None:
+    def order(self, names: Sequence[str]) -> None:
         """The packages about to be processed, in topological order."""
 
-    def checked(self, package: Package, step: int, steps: int) -> None: ...
+    def checked(self, name: str, step: int, steps: int) -> None: ...
 
-    def built(self, package: Package, step: int, steps: int, unchanged: bool) -> None: ...
+    def built(self, result: PackageResult, step: int, steps: int) -> None: ...
 
     def note(self, text: str) -> None:
         """Something worth knowing that does not stop the build."""
@@ -80,13 +83,13 @@ class SilentReporter:
     def waiting(self) -> None:
         pass
 
-    def order(self, packages: Sequence[Package]) -> None:
+    def order(self, names: Sequence[str]) -> None:
         pass
 
-    def checked(self, package: Package, step: int, steps: int) -> None:
+    def checked(self, name: str, step: int, steps: int) -> None:
         pass
 
-    def built(self, package: Package, step: int, steps: int, unchanged: bool) -> None:
+    def built(self, result: PackageResult, step: int, steps: int) -> None:
         pass
 
     def note(self, text: str) -> None:
@@ -139,18 +142,22 @@ def _select(ordered: list[Package], options: MakeOptions) -> list[Package]:
 
 
 def _known_names(packages: Sequence[Package]) -> set[str]:
-    """Names a dependency may point at: the workspace, the bundled underlay
-    and the ROS packages importable in this Python."""
+    """Names a dependency may point at besides installed Python packages: the
+    workspace, the bundled underlay and the ROS names catkinpy provides."""
+    from catkinpy.resources import bundled_dir
+    from catkinpy.workspace.discovery import scan_packages
     from catkinpy.workspace.validate import known_ros_packages
 
-    known = set(known_ros_packages())
+    known = known_ros_packages()
     known.update(pkg.name for pkg in packages)
+    known.update(pkg.name for pkg in scan_packages(bundled_dir(), bundled=True)[0])
     return known
 
 
-def _check_sources(packages: Sequence[Package], jobs: int) -> list[str]:
-    """Compile the node sources of `packages`, `jobs` at a time."""
-    from catkinpy.workspace.validate import check_sources
+def _check_sources(packages: Sequence[Package], jobs: int) -> None:
+    """Compile the node sources of `packages`, `jobs` at a time (threads:
+    compile() is quick and a process pool would cost more to start)."""
+    from catkinpy.workspace.validate import check_sources, sources_error
 
     if jobs <= 1 or len(packages) <= 1:
         results = [check_sources(pkg) for pkg in packages]
@@ -159,11 +166,17 @@ def _check_sources(packages: Sequence[Package], jobs: int) -> list[str]:
 
         with ThreadPoolExecutor(max_workers=min(jobs, len(packages))) as pool:
             results = list(pool.map(check_sources, packages))
-    return [problem for problems in results for problem in problems]
+    error = sources_error(list(zip(packages, results, strict=True)))
+    if error is not None:
+        raise error
 
 
 def _commented_notes(package: Package) -> list[str]:
-    declared = {exe.name for exe in package.executables}
+    """For a package without executables: the commented-out ones (the
+    tutorial's learner forgot to uncomment add_executable)."""
+    if package.executables:
+        return []
+    declared: set[str] = set()
     return [
         f"{package.name}: add_executable({exe.name} ...) at "
         f"{package.path / 'CMakeLists.txt'}:{exe.line} is commented out; "
@@ -199,51 +212,131 @@ def make_workspace(
 def _make_locked(
     workspace: Workspace, options: MakeOptions, reporter: MakeReporter, settings: DevelSettings
 ) -> tuple[PackageResult, ...]:
-    from catkinpy.workspace.discovery import discover_packages
-    from catkinpy.workspace.ordering import topological_order
-
-    everything = topological_order(discover_packages(workspace.src))
-    selected = _select(everything, options)
-    reporter.order(selected)
-
-    state = load_state(workspace.build)
+    folders = package_folders(workspace.src)
     environment = environment_fingerprint(
         workspace.root,
         (settings.python, settings.catkinpy, settings.bin_dir),
         _templates(),
-        (f"{pkg.name}={pkg.path}" for pkg in everything),
+        folders,
     )
-    fingerprints = {pkg.name: package_fingerprint(pkg.path) for pkg in selected}
+    fingerprints = {str(folder): package_fingerprint(folder) for folder in folders}
+    state = load_state(workspace.build)
+    if not (options.force or options.pkgs or options.only_pkg_with_deps):
+        unchanged = _unchanged_workspace(workspace, state, environment, fingerprints)
+        if unchanged is not None:
+            reporter.order([result.name for result in unchanged])
+            _report_checked(reporter, unchanged, state)
+            _report_built(reporter, unchanged)
+            return unchanged
+    return _make_changed(workspace, options, reporter, settings, state, environment, fingerprints)
+
+
+def _unchanged_workspace(
+    workspace: Workspace, state: BuildState, environment: str, fingerprints: dict[str, str]
+) -> tuple[PackageResult, ...] | None:
+    """The results of a no-op make, or None when anything differs from the
+    last make (without parsing a package: fingerprints and file checks)."""
+    if state.environment != environment or len(state.packages) != len(fingerprints):
+        return None
+    if set(state.order) != set(state.packages):
+        return None
+    devel = workspace.devel
+    if any(not (devel / name).is_file() for name in SETUP_TEMPLATES):
+        return None
+    results: list[PackageResult] = []
+    for name in state.order:
+        record = state.packages[name]
+        if fingerprints.get(record.folder) != record.fingerprint:
+            return None
+        relays = tuple(devel / "lib" / name / exe for exe in record.executables)
+        if not (devel / "share" / name / "package.xml").is_file():
+            return None
+        if any(not relay.is_file() for relay in relays):
+            return None
+        results.append(PackageResult(name, True, record.executables, relays))
+    return tuple(results)
+
+
+def _report_checked(
+    reporter: MakeReporter, results: Sequence[PackageResult], state: BuildState
+) -> None:
+    steps = 2 * len(results)
+    for index, result in enumerate(results, start=1):
+        reporter.checked(result.name, index, steps)
+        record = state.packages.get(result.name)
+        for text in record.notes if record is not None else ():
+            reporter.note(text)
+
+
+def _report_built(reporter: MakeReporter, results: Sequence[PackageResult]) -> None:
+    steps = 2 * len(results)
+    for index, result in enumerate(results, start=len(results) + 1):
+        reporter.built(result, index, steps)
+
+
+def _make_changed(
+    workspace: Workspace,
+    options: MakeOptions,
+    reporter: MakeReporter,
+    settings: DevelSettings,
+    state: BuildState,
+    environment: str,
+    fingerprints: dict[str, str],
+) -> tuple[PackageResult, ...]:
+    from catkinpy.workspace.discovery import discover_packages
+    from catkinpy.workspace.ordering import topological_order
+    from catkinpy.workspace.validate import validate_packages
+
+    everything = topological_order(discover_packages(workspace.src))
+    selected = _select(everything, options)
+    reporter.order([pkg.name for pkg in selected])
+
+    def fingerprint(pkg: Package) -> str:
+        found = fingerprints.get(str(pkg.path))
+        return found if found is not None else package_fingerprint(pkg.path)
+
     share = workspace.devel / "share"
     changed = [
         pkg
         for pkg in selected
         if options.force
-        or not state.is_unchanged(environment, pkg.name, fingerprints[pkg.name])
+        or not state.is_unchanged(environment, pkg.name, fingerprint(pkg))
         or not (share / pkg.name / "package.xml").is_file()
     ]
+    # Names and dependencies of every selected package (cheap: a package may
+    # lose a dependency without changing); node sources only where changed.
+    validate_packages(selected, _known_names(everything), sources=False)
+    jobs = options.jobs if options.jobs is not None else (os.cpu_count() or 1)
+    _check_sources(changed, jobs)
 
-    if changed:
-        from catkinpy.workspace.validate import validate_packages
+    records = {
+        pkg.name: PackageRecord(
+            folder=str(pkg.path),
+            fingerprint=fingerprint(pkg),
+            executables=tuple(exe.name for exe in pkg.executables),
+            notes=tuple(_commented_notes(pkg)),
+        )
+        for pkg in selected
+    }
+    new_state = BuildState(environment, [pkg.name for pkg in everything], {})
+    if state.environment == environment:
+        names = set(new_state.order)
+        new_state.packages = {k: v for k, v in state.packages.items() if k in names}
+    new_state.packages.update(records)
 
-        validate_packages(changed, _known_names(everything))
-        jobs = options.jobs if options.jobs is not None else (os.cpu_count() or 1)
-        problems = _check_sources(changed, jobs)
-        if problems:
-            raise BuildError(
-                f"{len(problems)} node source(s) do not compile",
-                hint="fix the lines above, then run make again",
-                details=problems,
-            )
-    steps = 2 * len(selected)
-    for index, pkg in enumerate(selected, start=1):
-        reporter.checked(pkg, index, steps)
-        for text in _commented_notes(pkg):
-            reporter.note(text)
-
+    changed_names = {pkg.name for pkg in changed}
+    results = tuple(
+        PackageResult(
+            pkg.name,
+            pkg.name not in changed_names,
+            records[pkg.name].executables,
+            tuple(workspace.devel / "lib" / pkg.name / exe.name for exe in pkg.executables),
+        )
+        for pkg in selected
+    )
+    _report_checked(reporter, results, new_state)
     try:
-        known = {pkg.name for pkg in everything}
-        results = _write_devel(workspace, selected, changed, known, state, environment, settings)
+        _write_devel(workspace, changed, set(new_state.order), state, environment, settings)
     except OSError as error:
         where = error.filename or workspace.devel
         raise BuildError(
@@ -251,27 +344,19 @@ def _make_locked(
             hint=f"check that you may write to {workspace.devel} (or remove it), "
             "then run make again",
         ) from error
-    for index, result in enumerate(results, start=len(selected) + 1):
-        reporter.built(result.package, index, steps, result.unchanged)
-
-    new_state = BuildState(environment, {})
-    if state.environment == environment:
-        names = {pkg.name for pkg in everything}
-        new_state.packages = {k: v for k, v in state.packages.items() if k in names}
-    new_state.packages.update(fingerprints)
+    _report_built(reporter, results)
     save_state(workspace.build, new_state)
     return results
 
 
 def _write_devel(
     workspace: Workspace,
-    selected: list[Package],
     changed: list[Package],
     known: set[str],
     state: BuildState,
     environment: str,
     settings: DevelSettings,
-) -> tuple[PackageResult, ...]:
+) -> None:
     from catkinpy.workspace import devel_space
 
     setup_missing = any(not (workspace.devel / name).is_file() for name in SETUP_TEMPLATES)
@@ -281,17 +366,8 @@ def _write_devel(
     ignore = workspace.build / "CATKIN_IGNORE"
     if not ignore.exists():
         ignore.touch()
-    changed_names = {pkg.name for pkg in changed}
-    results: list[PackageResult] = []
-    for pkg in selected:
-        lib = workspace.devel / "lib" / pkg.name
-        if pkg.name in changed_names:
-            relays = tuple(devel_space.write_package(workspace, pkg, settings))
-            results.append(PackageResult(pkg, False, relays))
-        else:
-            relays = tuple(lib / exe.name for exe in pkg.executables)
-            results.append(PackageResult(pkg, True, relays))
+    for pkg in changed:
+        devel_space.write_package(workspace, pkg, settings)
     share = workspace.devel / "share"
     present = {entry.name for entry in share.iterdir()} if share.is_dir() else set()
     devel_space.remove_packages(workspace, sorted((set(state.packages) | present) - known))
-    return tuple(results)

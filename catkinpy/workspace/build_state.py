@@ -1,10 +1,13 @@
 """What the last successful `make` saw, so an unchanged workspace is a no-op.
 
 `build/catkinpy_state.json` holds one fingerprint for the environment (the
-catkinpy version, the interpreter, the workspace path, the templates, the set
-of packages) and one per package (package.xml and CMakeLists.txt content, the
-list of its Python files with their mtimes and sizes). A package whose
-fingerprint and environment are unchanged needs neither checks nor writes.
+catkinpy version, the interpreter, the workspace path, the templates, the
+package folders) and a record per package: the fingerprint of its folder
+(package.xml and CMakeLists.txt content, the list of its Python files with
+mtimes and sizes), its executables, and the notes make printed for it.
+
+Everything here works on folders, without parsing a package.xml: a no-op
+make walks src/, compares fingerprints and is done (no XML parser loaded).
 """
 
 from __future__ import annotations
@@ -13,25 +16,54 @@ import hashlib
 import json
 import os
 from collections.abc import Iterable
-from dataclasses import dataclass, field
+from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 from catkinpy import __version__
 from catkinpy.fsutil import atomic_write
 
 STATE_NAME = "catkinpy_state.json"
-STATE_FORMAT = 1
+STATE_FORMAT = 2
 _SKIP_DIRS = {"__pycache__", ".git", "build", "devel"}
+# The rules of discovery.find_package_folders (a test keeps the two equal).
+_IGNORE_MARKERS = frozenset({"CATKIN_IGNORE", "COLCON_IGNORE", "AMENT_IGNORE"})
+
+
+@dataclass(frozen=True)
+class PackageRecord:
+    folder: str
+    fingerprint: str
+    executables: tuple[str, ...] = ()
+    notes: tuple[str, ...] = ()
 
 
 @dataclass
 class BuildState:
     environment: str = ""
-    # package name -> fingerprint of its sources
-    packages: dict[str, str] = field(default_factory=dict)
+    order: list[str] = field(default_factory=list)  # every package, topologically
+    packages: dict[str, PackageRecord] = field(default_factory=dict)
 
     def is_unchanged(self, environment: str, name: str, fingerprint: str) -> bool:
-        return self.environment == environment and self.packages.get(name) == fingerprint
+        record = self.packages.get(name)
+        return (
+            self.environment == environment
+            and record is not None
+            and record.fingerprint == fingerprint
+        )
+
+
+def _record(data: object) -> PackageRecord | None:
+    if not isinstance(data, dict):
+        return None
+    try:
+        return PackageRecord(
+            folder=str(data["folder"]),
+            fingerprint=str(data["fingerprint"]),
+            executables=tuple(str(x) for x in data.get("executables", ())),
+            notes=tuple(str(x) for x in data.get("notes", ())),
+        )
+    except (KeyError, TypeError):
+        return None
 
 
 def load_state(build_dir: Path) -> BuildState:
@@ -43,16 +75,66 @@ def load_state(build_dir: Path) -> BuildState:
         return BuildState()
     if not isinstance(data, dict) or data.get("format") != STATE_FORMAT:
         return BuildState()
-    packages = data.get("packages")
-    environment = data.get("environment")
+    packages, environment, order = data.get("packages"), data.get("environment"), data.get("order")
     if not isinstance(packages, dict) or not isinstance(environment, str):
         return BuildState()
-    return BuildState(environment, {str(k): str(v) for k, v in packages.items()})
+    if not isinstance(order, list):
+        return BuildState()
+    records = {str(name): _record(value) for name, value in packages.items()}
+    if any(record is None for record in records.values()):
+        return BuildState()
+    return BuildState(
+        environment,
+        [str(name) for name in order],
+        {name: record for name, record in records.items() if record is not None},
+    )
 
 
 def save_state(build_dir: Path, state: BuildState) -> None:
-    data = {"format": STATE_FORMAT, "environment": state.environment, "packages": state.packages}
+    data = {
+        "format": STATE_FORMAT,
+        "environment": state.environment,
+        "order": state.order,
+        "packages": {name: asdict(record) for name, record in state.packages.items()},
+    }
     atomic_write(build_dir / STATE_NAME, json.dumps(data, indent=1, sort_keys=True) + "\n")
+
+
+def package_folders(src: Path) -> list[Path]:
+    """The package folders below `src`, as discovery.find_package_folders
+    finds them (without loading the XML parser it imports)."""
+    found: list[Path] = []
+    seen: set[str] = set()
+    stack = [src]
+    while stack:
+        folder = stack.pop()
+        real = os.path.realpath(folder)
+        if real in seen:
+            continue
+        seen.add(real)
+        try:
+            with os.scandir(folder) as entries:
+                children = list(entries)
+        except OSError:
+            continue
+        names = {entry.name for entry in children}
+        if names & _IGNORE_MARKERS:
+            continue
+        if "package.xml" in names:
+            found.append(folder)
+            continue
+        subfolders = sorted(
+            entry.name for entry in children if not entry.name.startswith(".") and _is_dir(entry)
+        )
+        stack.extend(folder / name for name in reversed(subfolders))
+    return sorted(found)
+
+
+def _is_dir(entry: os.DirEntry[str]) -> bool:
+    try:
+        return entry.is_dir()
+    except OSError:
+        return False
 
 
 def _content(path: Path) -> bytes:
@@ -83,17 +165,17 @@ def package_fingerprint(folder: Path) -> str:
 
 
 def environment_fingerprint(
-    root: Path, settings: Iterable[str], templates: Iterable[Path], packages: Iterable[str]
+    root: Path, settings: Iterable[str], templates: Iterable[Path], folders: Iterable[Path]
 ) -> str:
-    """A digest of everything every package's result depends on: catkinpy's
+    """A digest of what every package's result depends on: catkinpy's
     version, the workspace, the generated files' settings and templates, and
-    the names and folders of all packages (a dependency may appear or go)."""
+    the package folders (a package may appear or go)."""
     hasher = hashlib.sha256(f"{__version__}\0{root}\0".encode())
     for value in settings:
         hasher.update(value.encode() + b"\0")
     for template in templates:
         hasher.update(str(template).encode() + b"\0")
         hasher.update(_content(template))
-    for entry in sorted(packages):
-        hasher.update(entry.encode() + b"\0")
+    for folder in sorted(str(folder) for folder in folders):
+        hasher.update(folder.encode() + b"\0")
     return hasher.hexdigest()

@@ -8,9 +8,11 @@ from pathlib import Path
 from catkinpy.workspace.build_state import (
     STATE_NAME,
     BuildState,
+    PackageRecord,
     environment_fingerprint,
     load_state,
     package_fingerprint,
+    package_folders,
     save_state,
 )
 
@@ -60,27 +62,59 @@ def test_fingerprint_ignores_other_files(tmp_path: Path) -> None:
 
 
 def test_state_round_trip(tmp_path: Path) -> None:
-    state = BuildState("env", {"a": "1", "b": "2"})
+    state = BuildState(
+        "env",
+        ["a", "b"],
+        {
+            "a": PackageRecord("/ws/src/a", "1", ("node",), ("a note",)),
+            "b": PackageRecord("/ws/src/b", "2"),
+        },
+    )
     save_state(tmp_path, state)
-    assert load_state(tmp_path) == state
-    assert load_state(tmp_path).is_unchanged("env", "a", "1")
-    assert not load_state(tmp_path).is_unchanged("other env", "a", "1")
-    assert not load_state(tmp_path).is_unchanged("env", "a", "2")
+    loaded = load_state(tmp_path)
+    assert loaded == state
+    assert loaded.is_unchanged("env", "a", "1")
+    assert not loaded.is_unchanged("other env", "a", "1")
+    assert not loaded.is_unchanged("env", "a", "2")
+    assert not loaded.is_unchanged("env", "c", "1")
+
+
+def test_package_folders_match_discovery(tmp_path: Path) -> None:
+    """build_state walks src/ by discovery's rules without importing it."""
+    from catkinpy.workspace.discovery import find_package_folders
+
+    src = tmp_path / "src"
+    for folder in ("a", "group/b", "group/b/nested", "ignored/c", ".hidden/d", "deep/x/y/e"):
+        (src / folder).mkdir(parents=True)
+        (src / folder / "package.xml").write_text("<package/>")
+    (src / "ignored" / "CATKIN_IGNORE").write_text("")
+    (src / "group" / "COLCON_IGNORE_NOT").write_text("")
+    (src / "link").symlink_to(src / "deep")
+    assert package_folders(src) == find_package_folders(src)
+    assert [p.relative_to(src).as_posix() for p in package_folders(src)] == [
+        "a", "deep/x/y/e", "group/b",
+    ]
 
 
 def test_unreadable_state_means_full_build(tmp_path: Path) -> None:
     assert load_state(tmp_path) == BuildState()
-    for text in ("{not json", "[]", '{"format": 99, "environment": "e", "packages": {}}'):
+    for text in (
+        "{not json",
+        "[]",
+        '{"format": 99, "environment": "e", "order": [], "packages": {}}',
+        '{"format": 2, "environment": "e", "order": [], "packages": {"a": {"folder": "x"}}}',
+    ):
         (tmp_path / STATE_NAME).write_text(text)
         assert load_state(tmp_path) == BuildState()
 
 
-def test_environment_follows_packages_and_templates(tmp_path: Path) -> None:
+def test_environment_follows_folders_and_templates(tmp_path: Path) -> None:
     template = tmp_path / "t.j2"
     template.write_text("a")
-    base = environment_fingerprint(tmp_path, ["py"], [template], ["a=/x"])
-    assert base == environment_fingerprint(tmp_path, ["py"], [template], ["a=/x"])
-    assert base != environment_fingerprint(tmp_path, ["py"], [template], ["a=/x", "b=/y"])
-    assert base != environment_fingerprint(tmp_path, ["py2"], [template], ["a=/x"])
+    a, b = Path("/ws/src/a"), Path("/ws/src/b")
+    base = environment_fingerprint(tmp_path, ["py"], [template], [a])
+    assert base == environment_fingerprint(tmp_path, ["py"], [template], [a])
+    assert base != environment_fingerprint(tmp_path, ["py"], [template], [a, b])
+    assert base != environment_fingerprint(tmp_path, ["py2"], [template], [a])
     template.write_text("b")
-    assert base != environment_fingerprint(tmp_path, ["py"], [template], ["a=/x"])
+    assert base != environment_fingerprint(tmp_path, ["py"], [template], [a])

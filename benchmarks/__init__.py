@@ -1,0 +1,1 @@
+"""catkinpy's benchmarks: `python -m benchmarks [NAME ...]` (see results.py)."""

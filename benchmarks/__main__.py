@@ -1,0 +1,82 @@
+"""Run the benchmarks: every `benchmarks/bench_*.py` module's `run()`.
+
+    python -m benchmarks              # all of them
+    python -m benchmarks make help    # bench_make.py and bench_help.py only
+    python -m benchmarks --list
+
+Each figure is printed with its ratio to the baseline (`python -c pass` in
+this venv, measured in the same run, so a busy machine shifts both) and its
+target. Exit status 1 when a target is missed. A module whose `run()`
+returns something other than a list of Result prints its own figures.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+if str(HERE.parent) not in sys.path:
+    sys.path.insert(0, str(HERE.parent))
+
+from benchmarks.results import Result, baseline_seconds  # noqa: E402
+
+
+def module_names() -> list[str]:
+    return sorted(path.stem.removeprefix("bench_") for path in HERE.glob("bench_*.py"))
+
+
+def _target(result: Result, baseline: float) -> str:
+    parts = []
+    if result.limit is not None:
+        parts.append(f"<= {result.limit:.3f} s")
+    if result.ratio_limit is not None:
+        parts.append(f"<= {result.ratio_limit:g}x base ({result.ratio_limit * baseline:.3f} s)")
+    return ", ".join(parts) or "-"
+
+
+def report(results: Sequence[Result], baseline: float) -> bool:
+    """Print the results; return whether every target is met."""
+    ok = True
+    for result in results:
+        meets = result.meets(baseline)
+        verdict = {None: "", True: "ok", False: "MISSED"}[meets]
+        ok = ok and meets is not False
+        note = f"  ({result.note})" if result.note else ""
+        print(
+            f"  {result.name:34} {result.seconds * 1000:8.1f} ms {result.seconds / baseline:6.2f}x"
+            f"  target {_target(result, baseline):34} {verdict}{note}",
+            flush=True,
+        )
+    return ok
+
+
+def main(argv: Sequence[str]) -> int:
+    parser = argparse.ArgumentParser(prog="python -m benchmarks", description=__doc__)
+    parser.add_argument("names", nargs="*", help="modules to run (bench_NAME.py); default all")
+    parser.add_argument("--list", action="store_true", help="list the modules and exit")
+    options = parser.parse_args(argv)
+    available = module_names()
+    if options.list:
+        print("\n".join(available))
+        return 0
+    unknown = [name for name in options.names if name not in available]
+    if unknown:
+        parser.error(f"unknown benchmark(s) {', '.join(unknown)}; have {', '.join(available)}")
+    baseline = baseline_seconds()
+    print(f"baseline: python -c pass {baseline * 1000:.1f} ms ({sys.executable})", flush=True)
+    ok = True
+    for name in options.names or available:
+        print(f"bench_{name}:", flush=True)
+        module = importlib.import_module(f"benchmarks.bench_{name}")
+        results = module.run()
+        if isinstance(results, list) and all(isinstance(r, Result) for r in results):
+            ok = report(results, baseline) and ok
+    return 0 if ok else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

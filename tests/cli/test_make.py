@@ -1,0 +1,333 @@
+"""`catkinpy make` as the learner runs it: catkin_make's output shape, the
+devel space, incrementality, selection, bad input that changes nothing, and
+two makes at once."""
+
+from __future__ import annotations
+
+import os
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from catkinpy.cli.app import run
+from tests.support.trees import make_tree, package_files
+
+TUTORIAL = package_files(
+    "tutorial_pkg", depends=["rclpy", "std_msgs"],
+    executables={"tutorial_pkg_node": "src/tutorial_pkg_node.py"},
+)
+
+
+@pytest.fixture
+def ws(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Path:
+    """~/ros_workspace with the tutorial's package, as the current folder."""
+    root = tmp_path / "ros_workspace"
+    make_tree(root / "src", TUTORIAL)
+    monkeypatch.chdir(root)
+    monkeypatch.delenv("ROS_PACKAGE_PATH", raising=False)
+    return root
+
+
+def _make(capsys: pytest.CaptureFixture[str], *args: str) -> tuple[int, str, str]:
+    code = run(["make", *args])
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def _snapshot(folder: Path) -> dict[str, tuple[bytes, int]]:
+    return {
+        str(path.relative_to(folder)): (path.read_bytes(), path.stat().st_mtime_ns)
+        for path in sorted(folder.rglob("*"))
+        if path.is_file()
+    }
+
+
+def test_tutorial_make_output_and_devel(ws: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    code, out, err = _make(capsys)
+    assert (code, err) == (0, "")
+    lines = out.splitlines()
+    assert lines[:5] == [
+        f"Base path: {ws}",
+        f"Source space: {ws}/src",
+        f"Build space: {ws}/build",
+        f"Devel space: {ws}/devel",
+        f"-- Initialised the workspace: wrote {ws}/src/CMakeLists.txt",
+    ]
+    assert lines[5:12] == [
+        "-- ~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~",
+        "-- ~~  traversing 1 packages in topological order:",
+        "-- ~~  - tutorial_pkg",
+        "-- ~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~",
+        "[ 50%] Checked tutorial_pkg",
+        "[100%] Built tutorial_pkg (1 executable: tutorial_pkg_node)",
+        lines[11],
+    ]
+    assert re.fullmatch(r"Built 1 package in \d+\.\d\d s", lines[11])
+    assert len(lines) == 12
+    devel = ws / "devel"
+    relay = devel / "lib" / "tutorial_pkg" / "tutorial_pkg_node"
+    assert os.access(relay, os.X_OK)
+    source = ws / "src" / "tutorial_pkg" / "src" / "tutorial_pkg_node.py"
+    assert f"-m catkinpy.ros.node_exec {source} \"$@\"" in relay.read_text()
+    assert (devel / "share" / "tutorial_pkg" / "package.xml").read_text() == TUTORIAL[
+        "tutorial_pkg/package.xml"
+    ]
+    for name in ("setup.sh", "setup.bash", "setup.zsh"):
+        assert (devel / name).is_file()
+    assert (ws / "src" / "CMakeLists.txt").is_file()
+
+
+def test_second_make_is_a_no_op(ws: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    _make(capsys)
+    before = _snapshot(ws / "devel")
+    code, out, _ = _make(capsys)
+    assert code == 0
+    assert "[100%] Built tutorial_pkg (unchanged)" in out
+    assert re.search(r"^Built 1 package \(1 unchanged\) in \d+\.\d\d s$", out, re.M)
+    assert "Initialised" not in out
+    assert _snapshot(ws / "devel") == before
+
+
+def test_edit_rebuilds_and_force_rebuilds(ws: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    _make(capsys)
+    node = ws / "src" / "tutorial_pkg" / "src" / "tutorial_pkg_node.py"
+    node.write_text("print('changed')\n# longer now\n")
+    assert "Built tutorial_pkg (1 executable" in _make(capsys)[1]
+    assert "(unchanged)" in _make(capsys)[1]
+    code, out, _ = _make(capsys, "--force")
+    assert code == 0 and "Built tutorial_pkg (1 executable" in out
+
+
+def test_make_from_a_subfolder(ws: Path, capsys: pytest.CaptureFixture[str],
+                               monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.chdir(ws / "src" / "tutorial_pkg" / "src")
+    code, out, _ = _make(capsys)
+    assert code == 0
+    assert out.splitlines()[0] == f"Base path: {ws}"
+    assert (ws / "devel" / "setup.sh").is_file()
+
+
+def test_make_with_directory_option(ws: Path, capsys: pytest.CaptureFixture[str],
+                                    monkeypatch: pytest.MonkeyPatch, tmp_path: Path) -> None:
+    monkeypatch.chdir(tmp_path)
+    code, out, _ = _make(capsys, "-C", str(ws), "-j", "1")
+    assert code == 0 and out.splitlines()[0] == f"Base path: {ws}"
+
+
+def test_outside_a_workspace(tmp_path: Path, capsys: pytest.CaptureFixture[str],
+                             monkeypatch: pytest.MonkeyPatch) -> None:
+    empty = tmp_path / "nothing"
+    empty.mkdir()
+    monkeypatch.chdir(empty)
+    code, out, err = _make(capsys)
+    assert code == 1 and out == ""
+    lines = err.splitlines()
+    assert len(lines) == 2
+    assert lines[0].startswith("catkinpy make: error: ")
+    assert "not inside a catkin workspace" in lines[0]
+    assert lines[1].startswith("hint: ")
+    assert list(empty.iterdir()) == []
+
+
+def test_syntax_error_leaves_devel_untouched(ws: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    _make(capsys)
+    before = _snapshot(ws / "devel")
+    node = ws / "src" / "tutorial_pkg" / "src" / "tutorial_pkg_node.py"
+    node.write_text("import rclpy\n\ndef main(:\n    pass\n")
+    (ws / "src" / "tutorial_pkg" / "CMakeLists.txt").write_text(
+        "project(tutorial_pkg)\nadd_executable(tutorial_pkg_node src/tutorial_pkg_node.py)\n"
+        "add_executable(second src/second.py)\n"
+    )
+    (ws / "src" / "tutorial_pkg" / "src" / "second.py").write_text("print('ok')\n")
+    code, out, err = _make(capsys)
+    assert code == 1
+    assert err.startswith("catkinpy make: error: ")
+    assert "src/tutorial_pkg/src/tutorial_pkg_node.py:3: SyntaxError" in err
+    assert "Traceback" not in err and "Built" not in out
+    assert _snapshot(ws / "devel") == before
+    assert not (ws / "devel" / "lib" / "tutorial_pkg" / "second").exists()
+
+
+def test_cycle_is_named(ws: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    files = {**package_files("a", depends=["b"]), **package_files("b", depends=["a"])}
+    make_tree(ws / "src", files)
+    code, _, err = _make(capsys)
+    assert code == 1
+    assert "catkinpy make: error: dependency cycle: a -> b -> a" in err
+    assert not (ws / "devel").exists()
+
+
+def test_missing_dependency(ws: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    make_tree(ws / "src", package_files("needy", depends=["no_such_pkg_anywhere"]))
+    code, _, err = _make(capsys)
+    assert code == 1
+    assert "needy depends on 'no_such_pkg_anywhere'" in err
+    assert "hint: " in err
+    assert not (ws / "devel").exists()
+
+
+def test_dependency_on_bundled_package(ws: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    make_tree(ws / "src", package_files("camera_user", depends=["astra_launch", "image_view"]))
+    code, out, err = _make(capsys)
+    assert (code, err) == (0, "")
+    assert "Built camera_user" in out
+
+
+def test_devel_is_a_file(ws: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    (ws / "devel").write_text("not a folder")
+    code, _, err = _make(capsys)
+    assert code == 1
+    assert f"catkinpy make: error: {ws}/devel is a file" in err
+
+
+def test_unwritable_devel_is_a_clear_error(ws: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """A file where the package's lib/ folder must be: fails for root too."""
+    (ws / "devel" / "lib").mkdir(parents=True)
+    (ws / "devel" / "lib" / "tutorial_pkg").write_text("in the way")
+    code, _, err = _make(capsys)
+    assert code == 1
+    assert err.startswith("catkinpy make: error: cannot write the devel space: ")
+    assert "Traceback" not in err and "hint: " in err
+
+
+@pytest.mark.skipif(os.geteuid() == 0, reason="root ignores file permissions")
+def test_read_only_devel(ws: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    (ws / "devel").mkdir()
+    (ws / "devel").chmod(0o555)
+    try:
+        code, _, err = _make(capsys)
+    finally:
+        (ws / "devel").chmod(0o755)
+    assert code == 1
+    assert "cannot write the devel space" in err and "Permission denied" in err
+
+
+def test_removed_executable_and_package(ws: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    make_tree(ws / "src", package_files("extra", executables={"tool": "scripts/tool.py"}))
+    _make(capsys)
+    assert (ws / "devel" / "lib" / "extra" / "tool").is_file()
+    (ws / "src" / "tutorial_pkg" / "CMakeLists.txt").write_text("project(tutorial_pkg)\n")
+    (ws / "src" / "extra" / "CATKIN_IGNORE").write_text("")
+    code, out, _ = _make(capsys)
+    assert code == 0
+    assert "traversing 1 packages" in out
+    assert not (ws / "devel" / "lib" / "tutorial_pkg").exists()
+    assert not (ws / "devel" / "lib" / "extra").exists()
+    assert not (ws / "devel" / "share" / "extra").exists()
+    assert (ws / "devel" / "share" / "tutorial_pkg" / "package.xml").is_file()
+
+
+def test_pkg_selection(ws: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    make_tree(ws / "src", {**package_files("base"), **package_files("top", depends=["base"])})
+    code, out, _ = _make(capsys, "--pkg", "top", "tutorial_pkg")
+    assert code == 0
+    assert "-- ~~  - top\n" in out and "-- ~~  - base\n" not in out
+    assert "traversing 2 packages" in out
+    code, out, _ = _make(capsys, "--only-pkg-with-deps", "top")
+    assert code == 0
+    assert "-- ~~  - base\n-- ~~  - top\n" in out and "tutorial_pkg" not in out
+    code, out, err = _make(capsys, "--pkg", "tpo")
+    assert code == 1
+    assert "no package named 'tpo'" in err and "did you mean top?" in err
+
+
+def test_jobs_give_the_same_result(ws: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    for index in range(6):
+        make_tree(ws / "src", package_files(f"p{index}", executables={"n": "src/n.py"}))
+    _make(capsys, "-j", "4")
+    parallel = _snapshot(ws / "devel")
+    code, _, _ = _make(capsys, "-j", "1", "--force")
+    assert code == 0
+    assert {k: v[0] for k, v in _snapshot(ws / "devel").items()} == {
+        k: v[0] for k, v in parallel.items()
+    }
+
+
+def _catkinpy(ws: Path, *args: str) -> subprocess.Popen[str]:
+    return subprocess.Popen(
+        [sys.executable, "-m", "catkinpy", *args], cwd=ws, text=True,
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+    )
+
+
+def test_make_imports_no_rclpy_nor_pydantic(ws: Path) -> None:
+    code = (
+        "import sys\nfrom catkinpy.cli.app import run\n"
+        "assert run(['make']) == 0\nassert run(['make']) == 0\n"
+        "print(sorted(m for m in ('rclpy', 'pydantic', 'jinja2', 'lxml') if m in sys.modules))\n"
+    )
+    done = subprocess.run([sys.executable, "-c", code], cwd=ws, capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.splitlines()[-1] == "['jinja2', 'lxml']"
+    noop = "import sys\nfrom catkinpy.cli.app import run\nrun(['make'])\nprint(sorted(sys.modules))"
+    done = subprocess.run([sys.executable, "-c", noop], cwd=ws, capture_output=True, text=True)
+    modules = done.stdout.splitlines()[-1]
+    for heavy in ("'rclpy'", "'pydantic'", "'jinja2'", "'lxml'"):
+        assert heavy not in modules
+
+
+_HOLD_LOCK = """
+import fcntl, os, sys
+fd = os.open(sys.argv[1], os.O_RDWR | os.O_CREAT)
+fcntl.flock(fd, fcntl.LOCK_EX)
+print("locked", flush=True)
+sys.stdin.readline()
+"""
+
+
+def test_second_make_waits_for_the_first(ws: Path) -> None:
+    (ws / "build").mkdir()
+    holder = subprocess.Popen(
+        [sys.executable, "-c", _HOLD_LOCK, str(ws / "build" / ".catkinpy_make.lock")],
+        stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True,
+    )
+    make = None
+    try:
+        assert holder.stdout is not None and holder.stdin is not None
+        assert holder.stdout.readline() == "locked\n"
+        make = _catkinpy(ws, "make")
+        assert make.stderr is not None
+        line = make.stderr.readline()
+        assert line == "waiting for another catkinpy make on this workspace...\n"
+        assert make.poll() is None and not (ws / "devel").exists()
+        holder.stdin.write("\n")
+        holder.stdin.flush()
+        out, err = make.communicate(timeout=30)
+        assert make.returncode == 0, err
+        assert err == "" and "Built tutorial_pkg" in out
+    finally:
+        holder.kill()
+        holder.wait()
+        if make is not None and make.poll() is None:
+            make.kill()
+            make.wait()
+
+
+def test_two_makes_at_once_leave_a_whole_devel_space(ws: Path) -> None:
+    for index in range(30):
+        make_tree(ws / "src", package_files(f"pkg_{index}", executables={"n": "src/n.py"}))
+    makes = [_catkinpy(ws, "make"), _catkinpy(ws, "make", "--force")]
+    results = [proc.communicate(timeout=60) for proc in makes]
+    assert [proc.returncode for proc in makes] == [0, 0], results
+    for index in range(30):
+        assert (ws / "devel" / "lib" / f"pkg_{index}" / "n").is_file()
+    leftovers = [p for p in (ws / "devel").rglob(".*.tmp")]
+    assert leftovers == []
+
+
+def test_sourced_setup_runs_catkin_make(ws: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """After sourcing devel/setup.sh, the tutorial's `catkin_make` runs this
+    catkinpy (with the wheels' environment left out, as in a fresh shell)."""
+    _make(capsys)
+    env = {k: v for k, v in os.environ.items() if k != "_ROS_WHEELS_BOOTSTRAP_COMPLETE"}
+    env["PATH"] = "/usr/bin:/bin"
+    done = subprocess.run(
+        ["sh", "-c", f'. "{ws}/devel/setup.sh" && cd src && catkin_make && command -v catkinpy'],
+        cwd=ws, env=env, capture_output=True, text=True,
+    )
+    assert done.returncode == 0, done.stderr
+    assert "[100%] Built tutorial_pkg (unchanged)" in done.stdout
+    assert done.stdout.splitlines()[-1] == str(Path(sys.executable).parent / "catkinpy")
