@@ -14,7 +14,8 @@ from pathlib import Path
 
 import pytest
 
-from catkinpy.ros.process import node_environment
+from catkinpy.resources import fastdds_profile
+from catkinpy.ros.process import PROFILE_VARS, node_environment
 from tests.support.graph import GraphProbe
 from tests.support.procs import ProcessGroup
 from tests.support.ros_domain import next_domain_id
@@ -44,6 +45,9 @@ def ros_env(home: Path, monkeypatch: pytest.MonkeyPatch) -> dict[str, str]:
     }
     for key, value in values.items():
         monkeypatch.setenv(key, value)
+    # The in-process probe (fixture `graph`) discovers like the CLI and nodes do.
+    if not any(os.environ.get(var) for var in PROFILE_VARS):
+        monkeypatch.setenv(PROFILE_VARS[0], str(fastdds_profile()))
     for key in ("ROS_PACKAGE_PATH", "CATKINPY_WORKSPACES"):
         monkeypatch.delenv(key, raising=False)
     return node_environment(dict(os.environ))
