@@ -184,7 +184,8 @@ def measure_pipeline(seconds: float) -> dict[str, float]:
     if len(latencies) < 2:
         raise RuntimeError(f"only {len(latencies)} frames arrived in {seconds:g} s")
     period = 1.0 / RATE
-    lost = sum(max(0, round((b - a) / period) - 1) for a, b in zip(stamps, stamps[1:], strict=False))
+    gaps = (b - a for a, b in zip(stamps, stamps[1:], strict=False))
+    lost = sum(max(0, round(gap / period) - 1) for gap in gaps)
     return {
         "frames": len(latencies),
         "lost": lost,
