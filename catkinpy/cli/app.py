@@ -56,6 +56,11 @@ COMMAND_MODULES: list[str] = [
     "make_cmd",
     "shell_cmds",
     "run_cmd",
+    "launch_cmd",
+    "node_cmds",
+    "topic_cmds",
+    "service_cmds",
+    "msg_cmds",
 ]
 
 

@@ -5,6 +5,7 @@
 from __future__ import annotations
 
 import os
+from functools import cache
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -45,7 +46,7 @@ def launch_file_path(target: list[str], cwd: Path, env: dict[str, str]) -> Path:
         )
     if len(target) != 2:
         raise UsageError(
-            "launch: give PKG FILE.launch or PATH (then name:=value args)",
+            "give PKG FILE.launch or PATH (then name:=value args)",
             hint="e.g. catkinpy launch tutorial_pkg tutorial_pkg_node.launch --nodes",
         )
     from catkinpy.workspace.index import find_package
@@ -73,7 +74,12 @@ def load(words: list[str]) -> LaunchPlan:
     cwd, env = Path.cwd(), dict(os.environ)
     target, args = split_target(words)
     path = launch_file_path(target, cwd, env)
-    return load_launch(path, args, lambda name: find_package(name, cwd=cwd, env=env).path)
+
+    @cache  # each lookup scans the package roots; a launch tree asks often
+    def find(name: str) -> Path:
+        return find_package(name, cwd=cwd, env=env).path
+
+    return load_launch(path, args, find)
 
 
 def program_for(node: Node) -> list[str]:
@@ -94,14 +100,14 @@ def inspect(
 ) -> None:  # fmt: skip
     chosen = [nodes, node_args is not None, dump_params, files, ros_args]
     if sum(chosen) > 1:
-        raise UsageError(f"launch: give only one of {INSPECTIONS}")
+        raise UsageError(f"give only one of {INSPECTIONS}")
     if not any(chosen):
         raise UsageError(
-            f"launch: running launch files: use one of {INSPECTIONS}",
+            f"running launch files: use one of {INSPECTIONS}",
             hint="running the nodes of a launch file is not available in this version yet",
         )
     if not words:
-        raise UsageError("launch: give PKG FILE.launch or PATH")
+        raise UsageError("give PKG FILE.launch or PATH")
     from catkinpy.launch import dump, ros2_args
 
     plan = load(words)

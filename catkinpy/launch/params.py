@@ -48,6 +48,8 @@ def convert_value(text: str, type_: str = "auto") -> ParamValue:
             return yaml.safe_load(text)
         except yaml.YAMLError as error:
             raise ValueError(f"invalid YAML: {_one_line(error)}") from None
+        except RecursionError:
+            raise ValueError("YAML nested too deeply") from None
     raise ValueError(f"unknown type '{type_}' (use one of str, int, double, bool, yaml)")
 
 

@@ -153,3 +153,11 @@ def test_entities_are_not_expanded(tmp_path: Path) -> None:
     with pytest.raises(LaunchError) as caught:
         load_text(tmp_path, xml)
     assert caught.value.message.startswith(f"{tmp_path / 't.launch'}:1: <!DOCTYPE>")
+
+
+def test_deep_yaml_is_a_launch_error(tmp_path: Path) -> None:
+    deep = "[" * 5000 + "]" * 5000
+    for xml in (f'<launch><param name="p" type="yaml" value="{deep}"/></launch>',
+                f"<launch><rosparam param='p'>{deep}</rosparam></launch>"):
+        with pytest.raises(LaunchError, match="nested too deeply"):
+            load_text(tmp_path, xml)

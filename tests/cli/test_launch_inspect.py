@@ -1,0 +1,137 @@
+"""`catkinpy launch ... --nodes/--args/--dump-params/--files/--ros-args`:
+the tutorial's launch files found by package, output on stdout in
+roslaunch's formats, warnings and errors on stderr, exit codes."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from catkinpy.cli.app import run
+
+CORPUS = Path(__file__).resolve().parent.parent / "launch_corpus"
+PKGS = CORPUS / "pkgs"
+
+
+@pytest.fixture(autouse=True)
+def corpus_packages(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """Packages of the corpus on ROS_PACKAGE_PATH; HOME fixed for $(env HOME)."""
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setenv("ROS_PACKAGE_PATH", str(PKGS))
+    monkeypatch.setenv("HOME", "/home/learner")
+
+
+def launch(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, str, str]:
+    code = run(["launch", *argv])
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def test_nodes_of_tutorial_2_by_package(capsys: pytest.CaptureFixture[str]) -> None:
+    code, out, err = launch(capsys, "tutorial_pkg", "tutorial_2.launch", "--nodes")
+    assert (code, err) == (0, "")
+    assert out == "/camera/camera\n/tutorial_pkg_node\n/image_saver\n"
+
+
+def test_use_gazebo_arg_takes_the_other_include(capsys: pytest.CaptureFixture[str]) -> None:
+    code, out, _ = launch(capsys, "tutorial_pkg", "tutorial_2.launch", "use_gazebo:=true",
+                          "--files")
+    assert code == 0
+    names = [Path(line).name for line in out.splitlines()]
+    assert names == ["tutorial_2.launch", "rosbot.launch", "tutorial_pkg_node.launch",
+                     "image_saver.launch"]
+
+
+def test_dump_params_of_a_path_matches_roslaunch(capsys: pytest.CaptureFixture[str]) -> None:
+    code, out, err = launch(capsys, str(CORPUS / "cases" / "tutorial_2.launch"),
+                            "--dump-params")
+    assert (code, err) == (0, "")
+    assert out == (CORPUS / "expected" / "tutorial_2.params").read_text()
+
+
+def test_args_of_image_saver(capsys: pytest.CaptureFixture[str]) -> None:
+    code, out, err = launch(capsys, "tutorial_pkg", "image_saver.launch", "--args",
+                            "/image_saver")
+    assert (code, err) == (0, "")
+    source = PKGS / "image_view" / "scripts" / "image_saver"
+    assert out == (f"{sys.executable} -m catkinpy.ros.node_exec {source} "
+                   "/image:=/camera/rgb/image_raw __name:=image_saver\n")
+
+
+def test_ros_args_translate_each_node(capsys: pytest.CaptureFixture[str]) -> None:
+    code, out, _ = launch(capsys, "tutorial_pkg", "tutorial_2.launch", "--ros-args")
+    assert code == 0
+    lines = out.splitlines()
+    assert lines[0] == ("/camera/camera: astra_launch camera_node --ros-args -r __node:=camera "
+                        "-r __ns:=/camera -p height:=480 -p rate:=30.0 -p width:=640")
+    assert lines[2] == (
+        "/image_saver: image_view image_saver --ros-args -r __node:=image_saver "
+        "-r /image:=/camera/rgb/image_raw "
+        "-p filename_format:=/home/learner/ros_workspace/image%04d.%s -p save_all_image:=false"
+    )
+
+
+def test_warnings_on_stderr_output_on_stdout(capsys: pytest.CaptureFixture[str]) -> None:
+    code, out, err = launch(capsys, str(CORPUS / "cases" / "warnings.launch"), "--nodes")
+    assert (code, out) == (0, "/n\n")
+    assert err.splitlines()[0] == (
+        f"catkinpy launch: warning: {CORPUS / 'cases' / 'warnings.launch'}:2: "
+        "unknown <node> attribute 'colour', ignored"
+    )
+
+
+def test_error_names_file_line_and_hint(capsys: pytest.CaptureFixture[str]) -> None:
+    path = CORPUS / "errors" / "redeclare_arg.launch"
+    code, out, err = launch(capsys, str(path), "--nodes")
+    assert (code, out) == (1, "")
+    first, hint = err.splitlines()
+    assert first == (f"catkinpy launch: error: {path}:3: <arg>: arg 'x' has already been "
+                     "declared")
+    assert hint.startswith("hint: ")
+
+
+def test_unknown_launch_file_lists_the_package_files(capsys: pytest.CaptureFixture[str]) -> None:
+    code, _, err = launch(capsys, "tutorial_pkg", "nope.launch", "--nodes")
+    assert code == 1
+    assert "no launch file nope.launch in package tutorial_pkg" in err
+    assert "  launch/tutorial_2.launch" in err
+
+
+def test_unknown_package(capsys: pytest.CaptureFixture[str]) -> None:
+    code, _, err = launch(capsys, "tutorail_pkg", "tutorial_2.launch", "--nodes")
+    assert code == 1
+    assert "package 'tutorail_pkg' not found (did you mean tutorial_pkg?)" in err
+
+
+def test_one_inspection_at_a_time(capsys: pytest.CaptureFixture[str]) -> None:
+    code, out, err = launch(capsys, "tutorial_pkg", "tutorial_2.launch", "--nodes", "--files")
+    assert (code, out) == (2, "")
+    assert "give only one of --nodes/--args/--dump-params/--files/--ros-args" in err
+
+
+def test_bad_arg_word(capsys: pytest.CaptureFixture[str]) -> None:
+    code, _, err = launch(capsys, "a", "b", "c", "--nodes")
+    assert code == 2
+    assert "give PKG FILE.launch or PATH" in err
+
+
+def test_help_has_an_example(capsys: pytest.CaptureFixture[str]) -> None:
+    code, out, _ = launch(capsys, "--help")
+    assert code == 0 and "Example: catkinpy launch" in out
+
+
+def test_inspection_imports_no_rclpy(tmp_path: Path) -> None:
+    script = (
+        "import sys; from catkinpy.cli.app import run; "
+        "code = run(['launch', 'tutorial_pkg', 'tutorial_2.launch', '--dump-params']); "
+        "assert 'rclpy' not in sys.modules, 'rclpy imported'; sys.exit(code)"
+    )
+    done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True,
+                          cwd=tmp_path, timeout=60, check=False,
+                          env={"ROS_PACKAGE_PATH": str(PKGS), "HOME": "/home/learner",
+                               "PATH": "/usr/bin:/bin", "PYTHONPATH": str(CORPUS.parent.parent)})
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.startswith("/camera/camera/height: 480\n")
