@@ -103,10 +103,18 @@ def _name_problems(package: Package) -> list[tuple[str, str]]:
     return [("name", message)]
 
 
-def _missing_dependency(package: Package, dep: Dependency, candidates: Iterable[str]) -> str:
+def _missing_dependency(
+    package: Package, tags: list[Dependency], candidates: Iterable[str]
+) -> str:
+    """One problem for every tag naming the same missing package."""
+    dep = tags[0]
+    also = [str(other.line) for other in tags[1:]]
+    where = f"<{dep.tag}>"
+    if also:
+        where += f"; also line{'s' if len(also) > 1 else ''} {', '.join(also)}"
     message = (
         f"{_manifest_at(package, dep.line)}: {package.name} depends on '{dep.name}' "
-        f"(<{dep.tag}>), which is not in the workspace, not bundled with catkinpy and not "
+        f"({where}), which is not in the workspace, not bundled with catkinpy and not "
         "an installed Python package"
     )
     close = difflib.get_close_matches(dep.name, sorted(candidates), n=1)
@@ -114,12 +122,12 @@ def _missing_dependency(package: Package, dep: Dependency, candidates: Iterable[
 
 
 def _dependency_problems(package: Package, available: set[str]) -> list[tuple[str, str]]:
-    problems: list[tuple[str, str]] = []
+    missing: dict[str, list[Dependency]] = {}
     for dep in package.manifest.dependencies:
         if dep.name in available or is_importable(dep.name):
             continue
-        problems.append(("depend", _missing_dependency(package, dep, available)))
-    return problems
+        missing.setdefault(dep.name, []).append(dep)
+    return [("depend", _missing_dependency(package, tags, available)) for tags in missing.values()]
 
 
 def _duplicate_executables(package: Package) -> list[tuple[str, str]]:

@@ -90,6 +90,19 @@ def test_missing_dependency_names_the_package_asking_and_the_line(ws: Path) -> N
     assert error.hint is not None and "remove the tag" in error.hint
 
 
+def test_a_missing_dependency_named_by_several_tags_is_one_problem(ws: Path) -> None:
+    files = package_files("p")
+    files["p/package.xml"] = package_xml("p", ["ghost"], tag="build_depend").replace(
+        "</package>", "  <exec_depend>ghost</exec_depend>\n  <test_depend>ghost</test_depend>\n"
+        "</package>"
+    )
+    error = problems(discover(ws, files))
+    assert error.details == [
+        "src/p/package.xml:9: p depends on 'ghost' (<build_depend>; also lines 10, 11), which "
+        "is not in the workspace, not bundled with catkinpy and not an installed Python package"
+    ]
+
+
 def test_known_names_and_bundled_packages_are_accepted(ws: Path) -> None:
     packages = discover(ws, package_files("a", depends=["elsewhere", "image_view"]))
     [problem] = problems(packages, set()).details
