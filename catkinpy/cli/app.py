@@ -57,10 +57,6 @@ COMMAND_MODULES: list[str] = [
     "shell_cmds",
     "run_cmd",
     "launch_cmd",
-    "node_cmds",
-    "topic_cmds",
-    "service_cmds",
-    "msg_cmds",
 ]
 
 
