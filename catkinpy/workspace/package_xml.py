@@ -183,6 +183,10 @@ def _manifest(path: Path, data: bytes, problems: Problems) -> PackageManifest | 
     if root is None:  # pragma: no cover - lxml raises for empty documents
         problems.append((1, "malformed XML: no root element"))
         return None
+    # catkin_pkg (minidom) matches tag names without their namespace; so do we.
+    for element in root.iter():
+        if isinstance(element.tag, str) and element.tag.startswith("{"):
+            element.tag = etree.QName(element).localname
     root_line = source_line(root, 1)
     if root.tag != "package":
         problems.append((root_line, f"the root element is <{root.tag}>, expected <package>"))
@@ -190,8 +194,11 @@ def _manifest(path: Path, data: bytes, problems: Problems) -> PackageManifest | 
     _check_entities(root, data, problems)
 
     raw_format = root.get("format", "1").strip()
-    package_format = int(raw_format) if raw_format in ("1", "2", "3") else 3
-    if raw_format not in ("1", "2", "3"):
+    known_format = raw_format in {str(number) for number in FORMATS}
+    # An unknown format is checked with the most permissive rules (format 3),
+    # so that it is the only problem reported for an otherwise good file.
+    package_format = int(raw_format) if known_format else FORMATS[-1]
+    if not known_format:
         problems.append((root_line, f"format {raw_format!r} is not one of 1, 2, 3"))
     elements = check_tags(root, package_format, problems)
 

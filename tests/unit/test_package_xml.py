@@ -182,6 +182,11 @@ def test_each_problem_of_a_messy_file(tmp_path: Path) -> None:
     ]
 
 
+def test_a_default_namespace_is_ignored_as_catkin_pkg_does(tmp_path: Path) -> None:
+    text = HEAD + '<package format="2" xmlns="http://example.com/ns">\n' + REQUIRED + "</package>\n"
+    assert parse_package_xml(write(tmp_path, text)).name == "foo"
+
+
 def test_unknown_format(tmp_path: Path) -> None:
     text = HEAD + '<package format="4">\n' + REQUIRED + "</package>\n"
     assert problems(tmp_path, text) == ["2: format '4' is not one of 1, 2, 3"]
