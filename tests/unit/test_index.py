@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -119,3 +121,20 @@ def test_a_broken_package_asked_for_by_folder_name_shows_its_problems(tmp_path: 
 def test_no_workspace_and_a_vanished_cwd_are_fine(tmp_path: Path) -> None:
     gone = tmp_path / "gone"
     assert [package.name for package in list_packages(cwd=gone, env={})] == bundled_names()
+
+
+def test_the_workspace_domain_never_imports_rclpy() -> None:
+    modules = ["index", "discovery", "validate", "ordering", "package_xml", "cmake_lists"]
+    code = (
+        "import sys\n"
+        + "".join(f"import catkinpy.workspace.{name}\n" for name in modules)
+        + "from catkinpy.workspace.index import list_packages\n"
+        "from catkinpy.workspace.validate import known_ros_packages, is_importable\n"
+        "list_packages(); known_ros_packages(); is_importable('std_msgs')\n"
+        "print(sorted(m for m in sys.modules if m.split('.')[0] in ('rclpy', 'std_msgs')))\n"
+    )
+    result = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, check=True, timeout=60
+    )
+    assert result.stdout.strip() == "[]"
+    assert result.stderr == ""
