@@ -16,6 +16,8 @@ import difflib
 import importlib.util
 import os
 import re
+import threading
+import warnings
 from collections.abc import Iterable, Sequence
 from functools import lru_cache
 
@@ -24,6 +26,7 @@ from catkinpy.workspace.model import Dependency, Executable, Package
 from catkinpy.workspace.package_xml import display_path
 
 REP_144 = re.compile(r"^[a-z][a-z0-9_]*$")
+_COMPILE_LOCK = threading.Lock()
 _COMPILED_SUFFIXES = frozenset({".c", ".cc", ".cpp", ".cxx", ".c++", ".h", ".hh", ".hpp"})
 
 # Message packages catkinpy installs with its ROS 2 runtime.
@@ -162,7 +165,11 @@ def _source_problem(package: Package, exe: Executable) -> str | None:
     except OSError as exc:
         return f"{where}: executable '{exe.name}': cannot read {shown}: {exc.strerror or exc}"
     try:
-        compile(data, str(exe.source), "exec", dont_inherit=True)
+        # compile() prints SyntaxWarnings itself; the node shows them when it runs.
+        # warnings filters are process-wide, hence the lock (threads of `make -j`).
+        with _COMPILE_LOCK, warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            compile(data, str(exe.source), "exec", dont_inherit=True)
     except SyntaxError as exc:
         return f"{shown}:{exc.lineno or 1}: {type(exc).__name__}: {exc.msg}"
     except ValueError as exc:  # e.g. null bytes

@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import os
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -17,6 +20,8 @@ from catkinpy.workspace.validate import (
     validate_packages,
 )
 from tests.support.trees import cmake_lists, make_tree, package_files, package_xml
+
+REPO = Path(__file__).resolve().parents[2]
 
 
 @pytest.fixture
@@ -138,6 +143,24 @@ def test_syntax_error_is_file_and_line(ws: Path) -> None:
         "src/p/src/b.py:3: IndentationError: unexpected indent",
     ]
     assert problems([package]).message == "2 problems in p"
+
+
+def test_syntax_warnings_are_not_printed(ws: Path) -> None:
+    # In a subprocess: pytest itself would catch the warning.
+    files = package_files("p", executables={"a": "src/a.py"})
+    files["p/src/a.py"] = "x = 1\nif x is 1:\n    pass\n"
+    discover(ws, files)
+    code = (
+        "from pathlib import Path\n"
+        "from catkinpy.workspace.discovery import load_package\n"
+        "from catkinpy.workspace.validate import check_sources\n"
+        "print(check_sources(load_package(Path('src/p'))))\n"
+    )
+    result = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, timeout=60, check=True,
+        env={**os.environ, "PYTHONPATH": str(REPO)},
+    )
+    assert (result.stdout, result.stderr) == ("[]\n", "")
 
 
 def test_cpp_sources_get_advice(ws: Path) -> None:
