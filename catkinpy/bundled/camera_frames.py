@@ -108,7 +108,7 @@ class FrameSource:
         if row is None:
             level = moving_level(k)
             contrast = min(level, 255 - level, MAX_CONTRAST)
-            columns = numpy.arange(self.config.width) + STRIPE_STEP * k
+            columns = numpy.arange(self.config.width) - STRIPE_STEP * k
             light = (columns // STRIPE_WIDTH) % 2 == 0
             values = numpy.where(light, level + contrast, level - contrast).astype(numpy.uint8)
             row = numpy.repeat(values, 3).tobytes()
