@@ -3,7 +3,8 @@
 Every folder below `src` (at any depth) holding a package.xml is a package,
 and catkin does not look inside a package for more. A folder holding
 CATKIN_IGNORE (or colcon's COLCON_IGNORE / AMENT_IGNORE, which catkin_pkg also
-honours) is skipped with its subtree; hidden folders are skipped. Symbolic
+honours) is skipped with its subtree, and so is a devel space (marked by
+`.catkin`); hidden folders are skipped. Symbolic
 links to folders are followed, each real folder visited once.
 
 Errors: `discover_packages` reads every package before it fails, so a learner
@@ -28,6 +29,9 @@ from catkinpy.workspace.model import IGNORE_MARKER, Package
 from catkinpy.workspace.package_xml import MANIFEST_NAME, display_path, parse_package_xml
 
 IGNORE_MARKERS = frozenset({IGNORE_MARKER, "COLCON_IGNORE", "AMENT_IGNORE"})
+# A devel (or install) space names itself with `.catkin`; its share/PKG copies
+# of package.xml are not packages (catkin_pkg's exclude_subspaces).
+SUBSPACE_MARKER = ".catkin"
 
 
 def find_package_folders(src: Path) -> list[Path]:
@@ -48,7 +52,7 @@ def find_package_folders(src: Path) -> list[Path]:
         except OSError:  # unreadable or vanished folders are not packages
             continue
         names = {entry.name for entry in children}
-        if names & IGNORE_MARKERS:
+        if names & IGNORE_MARKERS or SUBSPACE_MARKER in names:
             continue
         if MANIFEST_NAME in names:
             found.append(folder)

@@ -73,6 +73,21 @@ def test_catkin_ignore_and_hidden_folders_are_skipped(tmp_path: Path) -> None:
     assert names(discover_packages(src)) == ["kept"]
 
 
+def test_a_workspace_root_yields_its_sources_not_devel_copies(tmp_path: Path) -> None:
+    ws = make_tree(
+        tmp_path / "ws",
+        {
+            **package_files("src/real"),
+            "devel/.catkin": "",
+            "devel/share/real/package.xml": package_xml("real"),
+            "build/CATKIN_IGNORE": "",
+            "build/real/package.xml": package_xml("real"),
+        },
+    )
+    [package] = discover_packages(ws)
+    assert package.path == ws / "src" / "real"
+
+
 def test_src_itself_may_be_a_package(tmp_path: Path) -> None:
     folder = make_tree(tmp_path / "pkg", package_files(".", name="solo"))
     assert names(discover_packages(folder)) == ["solo"]

@@ -47,6 +47,16 @@ def test_ros_package_path_entries_src_or_package_folders(tmp_path: Path) -> None
     assert names == sorted(["lib_a", "lib_b", *bundled_names()])
 
 
+def test_a_workspace_root_on_ros_package_path(tmp_path: Path) -> None:
+    other = workspace(tmp_path / "other", "lib_a")
+    make_tree(other, {"devel/.catkin": str(other / "src"), "devel/share/lib_a/package.xml":
+                      package_xml("lib_a")})
+    cwd = tmp_path / "elsewhere"
+    cwd.mkdir()
+    found = find_package("lib_a", cwd=cwd, env={"ROS_PACKAGE_PATH": str(other)})
+    assert found.path == other / "src" / "lib_a"
+
+
 def test_first_found_wins(tmp_path: Path) -> None:
     here = workspace(tmp_path / "here", "shared")
     there = workspace(tmp_path / "there", "shared", "image_view")
