@@ -49,8 +49,8 @@ def test_ros_package_path_entries_src_or_package_folders(tmp_path: Path) -> None
 
 def test_a_workspace_root_on_ros_package_path(tmp_path: Path) -> None:
     other = workspace(tmp_path / "other", "lib_a")
-    make_tree(other, {"devel/.catkin": str(other / "src"), "devel/share/lib_a/package.xml":
-                      package_xml("lib_a")})
+    copy = package_xml("lib_a")
+    make_tree(other, {"devel/.catkin": str(other / "src"), "devel/share/lib_a/package.xml": copy})
     cwd = tmp_path / "elsewhere"
     cwd.mkdir()
     found = find_package("lib_a", cwd=cwd, env={"ROS_PACKAGE_PATH": str(other)})
