@@ -22,7 +22,7 @@ HERE = Path(__file__).resolve().parent
 if str(HERE.parent) not in sys.path:
     sys.path.insert(0, str(HERE.parent))
 
-from benchmarks.results import Result, baseline_seconds  # noqa: E402
+from benchmarks.results import Result, Timing, baseline  # noqa: E402
 
 
 def module_names() -> list[str]:
@@ -38,17 +38,22 @@ def _target(result: Result, baseline: float) -> str:
     return ", ".join(parts) or "-"
 
 
-def report(results: Sequence[Result], baseline: float) -> bool:
+def report(results: Sequence[Result], base: Timing) -> bool:
     """Print the results; return whether every target is met."""
     ok = True
     for result in results:
-        meets = result.meets(baseline)
+        meets = result.meets(base.wall)
         verdict = {None: "", True: "ok", False: "MISSED"}[meets]
         ok = ok and meets is not False
+        cpu = (
+            f"cpu {result.cpu * 1000:6.1f} ms {result.cpu / base.cpu:5.2f}x"
+            if result.cpu is not None and base.cpu > 0
+            else " " * 23
+        )
         note = f"  ({result.note})" if result.note else ""
         print(
-            f"  {result.name:34} {result.seconds * 1000:8.1f} ms {result.seconds / baseline:6.2f}x"
-            f"  target {_target(result, baseline):34} {verdict}{note}",
+            f"  {result.name:34} {result.seconds * 1000:7.1f} ms {result.seconds / base.wall:5.2f}x"
+            f"  {cpu}  target {_target(result, base.wall):30} {verdict}{note}",
             flush=True,
         )
     return ok
@@ -66,15 +71,19 @@ def main(argv: Sequence[str]) -> int:
     unknown = [name for name in options.names if name not in available]
     if unknown:
         parser.error(f"unknown benchmark(s) {', '.join(unknown)}; have {', '.join(available)}")
-    baseline = baseline_seconds()
-    print(f"baseline: python -c pass {baseline * 1000:.1f} ms ({sys.executable})", flush=True)
+    base = baseline()
+    print(
+        f"baseline: python -c pass {base.wall * 1000:.1f} ms, cpu {base.cpu * 1000:.1f} ms "
+        f"({sys.executable}); figures are the best of several runs",
+        flush=True,
+    )
     ok = True
     for name in options.names or available:
         print(f"bench_{name}:", flush=True)
         module = importlib.import_module(f"benchmarks.bench_{name}")
         results = module.run()
         if isinstance(results, list) and all(isinstance(r, Result) for r in results):
-            ok = report(results, baseline) and ok
+            ok = report(results, base) and ok
     return 0 if ok else 1
 
 

@@ -12,7 +12,7 @@ import shutil
 import tempfile
 from pathlib import Path
 
-from benchmarks.results import Result, best_seconds, catkinpy_argv, repeat_count, run_command
+from benchmarks.results import Result, Timing, catkinpy_argv, measure, repeat_count, run_command
 
 NODE = '''\
 """A node like the tutorial's: subscribes to images, publishes brightness."""
@@ -90,7 +90,7 @@ def make_workspace(root: Path, count: int) -> Path:
     return root
 
 
-def measure(count: int, repeat: int) -> tuple[float, float]:
+def measure_make(count: int, repeat: int) -> tuple[Timing, Timing]:
     with tempfile.TemporaryDirectory(prefix="catkinpy-bench-") as tmp:
         ws = make_workspace(Path(tmp) / "ws", count)
         make = run_command([*catkinpy_argv(), "make"], cwd=ws)
@@ -99,27 +99,37 @@ def measure(count: int, repeat: int) -> tuple[float, float]:
             shutil.rmtree(ws / "build", ignore_errors=True)
             shutil.rmtree(ws / "devel", ignore_errors=True)
 
-        full = best_seconds(make, repeat, prepare=clean)
-        noop = best_seconds(make, repeat)
+        full = measure(make, repeat, prepare=clean)
+        noop = measure(make, repeat)
         return full, noop
 
 
 def run() -> list[Result]:
-    figures = {count: measure(count, repeat_count(10 if count < 100 else 5)) for count in COUNTS}
-    (full1, noop1), (full10, noop10), (full100, noop100) = figures[1], figures[10], figures[100]
-    per10 = (full10 - full1) / 9
-    per100 = (full100 - full1) / 99
-    return [
-        Result("make, 1 package, full", full1, limit=0.3),
-        Result("make, 1 package, no-op", noop1, limit=0.15),
-        Result("make, 10 packages, full", full10),
-        Result("make, 10 packages, no-op", noop10),
-        Result("make, 100 packages, full", full100, limit=2.0),
-        Result("make, 100 packages, no-op", noop100, limit=0.3),
+    figures = {count: measure_make(count, repeat_count(10 if count < 100 else 5))
+               for count in COUNTS}
+    limits = {(1, "full"): 0.3, (1, "no-op"): 0.15, (100, "full"): 2.0, (100, "no-op"): 0.3}
+    results = []
+    for count, (full, noop) in figures.items():
+        noun = "package" if count == 1 else "packages"
+        for kind, timing in (("full", full), ("no-op", noop)):
+            results.append(
+                Result(
+                    f"make, {count} {noun}, {kind}",
+                    timing.wall,
+                    timing.cpu,
+                    limit=limits.get((count, kind)),
+                )
+            )
+    # Linear growth: the CPU cost of each package beyond the first, at 100
+    # packages, at most twice what it is at 10 (CPU: steadier than wall time).
+    first, ten, hundred = (figures[count][0].cpu for count in COUNTS)
+    per10, per100 = (ten - first) / 9, (hundred - first) / 99
+    results.append(
         Result(
-            "make, cost per extra package @100",
+            "make full, cpu per extra package @100",
             per100,
             limit=2 * max(per10, 0.001),
             note=f"@10: {per10 * 1000:.2f} ms",
-        ),
-    ]
+        )
+    )
+    return results

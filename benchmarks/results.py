@@ -9,6 +9,7 @@ its ratio to the baseline and whether it meets its target.
 from __future__ import annotations
 
 import os
+import resource
 import subprocess
 import sys
 import time
@@ -22,11 +23,13 @@ REPO = Path(__file__).resolve().parent.parent
 
 @dataclass(frozen=True)
 class Result:
-    """One measured figure (best wall time, seconds) and its target, if any: an
-    absolute limit in seconds and/or a limit as a multiple of the baseline."""
+    """One measured figure (best wall time in seconds, and CPU time when
+    known) and its target, if any: an absolute limit in seconds and/or a
+    limit as a multiple of the baseline. Targets are judged on wall time."""
 
     name: str
     seconds: float
+    cpu: float | None = None
     limit: float | None = None
     ratio_limit: float | None = None
     note: str = ""
@@ -41,26 +44,44 @@ class Result:
         return all(checks) if checks else None
 
 
-def best_seconds(
+@dataclass(frozen=True)
+class Timing:
+    """Best wall time and best CPU time (user + system of the child
+    processes) of repeated runs, in seconds."""
+
+    wall: float
+    cpu: float
+
+
+def _children_cpu() -> float:
+    usage = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return usage.ru_utime + usage.ru_stime
+
+
+def measure(
     action: Callable[[], object],
     repeat: int,
     prepare: Callable[[], object] | None = None,
     warmup: int = 1,
-) -> float:
-    """The best (lowest) wall time of `action` over `repeat` runs, after
-    `warmup` untimed runs; `prepare` runs untimed before each one. The
-    minimum, not the median: on a shared machine the other processes only
-    ever add time, so the best run is the one closest to the code's cost."""
-    times: list[float] = []
+) -> Timing:
+    """Time `action` `repeat` times, after `warmup` untimed runs; `prepare`
+    runs untimed before each one. The minimum, not the median: on a shared
+    machine the other processes only ever add time, so the best run is the
+    one closest to the code's own cost. CPU time is kept too: it barely
+    moves when the machine is busy, while wall time does."""
+    walls: list[float] = []
+    cpus: list[float] = []
     for index in range(warmup + repeat):
         if prepare is not None:
             prepare()
+        cpu_before = _children_cpu()
         started = time.perf_counter()
         action()
         elapsed = time.perf_counter() - started
         if index >= warmup:
-            times.append(elapsed)
-    return min(times)
+            walls.append(elapsed)
+            cpus.append(_children_cpu() - cpu_before)
+    return Timing(min(walls), min(cpus))
 
 
 # Not in a user's shell: the flag the ROS wheels' bootstrapper sets for this
@@ -106,6 +127,6 @@ def repeat_count(default: int) -> int:
 
 
 @cache
-def baseline_seconds() -> float:
+def baseline() -> Timing:
     """`python -c pass` in this venv: the cost of starting any process."""
-    return best_seconds(run_command([sys.executable, "-c", "pass"]), repeat_count(15))
+    return measure(run_command([sys.executable, "-c", "pass"]), repeat_count(15))

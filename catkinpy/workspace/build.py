@@ -338,15 +338,22 @@ def _make_changed(
     try:
         _write_devel(workspace, changed, set(new_state.order), state, environment, settings)
     except OSError as error:
-        where = error.filename or workspace.devel
-        raise BuildError(
-            f"cannot write the devel space: {where}: {error.strerror or error}",
-            hint=f"check that you may write to {workspace.devel} (or remove it), "
-            "then run make again",
-        ) from error
+        raise _write_error(error, workspace.devel, "the devel space") from error
     _report_built(reporter, results)
-    save_state(workspace.build, new_state)
+    try:
+        save_state(workspace.build, new_state)
+    except OSError as error:
+        raise _write_error(error, workspace.build, "the build space") from error
     return results
+
+
+def _write_error(error: OSError, folder: Path, what: str) -> BuildError:
+    # os.replace(tmp, target) names the target second.
+    where = error.filename2 or error.filename or folder
+    return BuildError(
+        f"cannot write {what}: {where}: {error.strerror or error}",
+        hint=f"check that you may write to {folder} (or remove it), then run make again",
+    )
 
 
 def _write_devel(

@@ -193,6 +193,20 @@ def test_unwritable_devel_is_a_clear_error(ws: Path, capsys: pytest.CaptureFixtu
     assert "Traceback" not in err and "hint: " in err
 
 
+def test_unusable_build_space_is_a_clear_error(
+    ws: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    (ws / "build" / ".catkinpy_make.lock").mkdir(parents=True)
+    code, _, err = _make(capsys)
+    assert code == 1
+    assert err.splitlines() == [
+        f"catkinpy make: error: cannot open the build lock {ws}/build/.catkinpy_make.lock: "
+        "Is a directory",
+        f"hint: check that you may write to {ws}/build (or remove it), then run make again",
+    ]
+    assert not (ws / "devel").exists()
+
+
 @pytest.mark.skipif(os.geteuid() == 0, reason="root ignores file permissions")
 def test_read_only_devel(ws: Path, capsys: pytest.CaptureFixture[str]) -> None:
     (ws / "devel").mkdir()
