@@ -274,6 +274,15 @@ def _report_built(reporter: MakeReporter, results: Sequence[PackageResult]) -> N
         reporter.built(result, index, steps)
 
 
+def _devel_complete(workspace: Workspace, pkg: Package) -> bool:
+    """Whether devel/ still holds what make wrote for `pkg` (a learner may
+    have deleted part of it)."""
+    devel = workspace.devel
+    if not (devel / "share" / pkg.name / "package.xml").is_file():
+        return False
+    return all((devel / "lib" / pkg.name / exe.name).is_file() for exe in pkg.executables)
+
+
 def _make_changed(
     workspace: Workspace,
     options: MakeOptions,
@@ -295,13 +304,12 @@ def _make_changed(
         found = fingerprints.get(str(pkg.path))
         return found if found is not None else package_fingerprint(pkg.path)
 
-    share = workspace.devel / "share"
     changed = [
         pkg
         for pkg in selected
         if options.force
         or not state.is_unchanged(environment, pkg.name, fingerprint(pkg))
-        or not (share / pkg.name / "package.xml").is_file()
+        or not _devel_complete(workspace, pkg)
     ]
     # Names and dependencies of every selected package (cheap: a package may
     # lose a dependency without changing); node sources only where changed.

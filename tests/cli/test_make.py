@@ -345,3 +345,47 @@ def test_sourced_setup_runs_catkin_make(ws: Path, capsys: pytest.CaptureFixture[
     assert done.returncode == 0, done.stderr
     assert "[100%] Built tutorial_pkg (unchanged)" in done.stdout
     assert done.stdout.splitlines()[-1] == str(Path(sys.executable).parent / "catkinpy")
+
+
+def test_relay_starts_the_source_in_place(ws: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """The relay runs the node's current source (no rebuild after an edit)
+    with ROS 1 arguments translated by catkinpy.ros.node_exec."""
+    _make(capsys)
+    node = ws / "src" / "tutorial_pkg" / "src" / "tutorial_pkg_node.py"
+    node.write_text("import sys\nprint('edited', sys.argv[1:])\n")
+    relay = ws / "devel" / "lib" / "tutorial_pkg" / "tutorial_pkg_node"
+    done = subprocess.run(
+        [str(relay), "_print_brightness:=true"], capture_output=True, text=True, timeout=30
+    )
+    assert done.returncode == 0, done.stderr
+    assert done.stdout == (
+        "edited ['--ros-args', '-p', 'print_brightness:=true']\n"
+    )
+
+
+def test_commented_add_executable_gets_a_note(ws: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    cmake = ws / "src" / "tutorial_pkg" / "CMakeLists.txt"
+    cmake.write_text(
+        "cmake_minimum_required(VERSION 3.0.2)\nproject(tutorial_pkg)\n"
+        "# add_executable(${PROJECT_NAME}_node src/tutorial_pkg_node.py)\n"
+    )
+    note = (
+        f"-- tutorial_pkg: add_executable(tutorial_pkg_node ...) at {cmake}:3 is commented "
+        "out; uncomment it to get the node tutorial_pkg_node\n"
+    )
+    code, out, _ = _make(capsys)
+    assert code == 0 and note in out
+    assert "[100%] Built tutorial_pkg\n" in out
+    code, out, _ = _make(capsys)
+    assert code == 0 and note in out and "(unchanged)" in out
+
+
+def test_deleted_relay_comes_back(ws: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    make_tree(ws / "src", package_files("other", executables={"tool": "src/tool.py"}))
+    _make(capsys)
+    relay = ws / "devel" / "lib" / "tutorial_pkg" / "tutorial_pkg_node"
+    relay.unlink()
+    code, out, _ = _make(capsys)
+    assert code == 0 and relay.is_file()
+    assert "Built tutorial_pkg (1 executable: tutorial_pkg_node)" in out
+    assert "Built other (unchanged)" in out
