@@ -6,7 +6,9 @@ Needs Debian's ROS 1 roslaunch (`apt-get install python3-roslaunch`). For
 every cases/NAME.launch (args from NAME.argv) it runs `roslaunch
 --dump-params` and `--nodes` with ROS_PACKAGE_PATH set to pkgs/ and HOME set
 to /home/learner, and writes expected/NAME.params and expected/NAME.nodes
-with the corpus folder written as {corpus}. Cases roslaunch cannot load are
+with the corpus folder written as {corpus}; then `--args NODE` for every
+node into expected/NAME.args (`NODE<TAB>command line`, the executable's
+path written as PROGRAM). Cases roslaunch cannot load are
 listed; their expected files are left alone.
 """
 
@@ -50,6 +52,14 @@ def main() -> int:
         else:
             for suffix, text in outputs.items():
                 (expected / (case.stem + suffix)).write_text(text)
+            lines = []
+            for node in outputs[".nodes"].split():
+                done = roslaunch(["--args", node], case)
+                program = CORPUS / "pkgs"
+                words = [w if not w.startswith(str(program)) else "PROGRAM"
+                         for w in done.stdout.split(" ")]
+                lines.append(f"{node}\t{' '.join(words)}")
+            (expected / (case.stem + ".args")).write_text("".join(lines))
             print(f"recorded {case.stem}")
     for line in failed:
         print(f"roslaunch failed: {line}", file=sys.stderr)

@@ -78,3 +78,15 @@ def test_tutorial_gazebo_branch_includes_rosbot_not_astra() -> None:
     assert "rosbot.launch" in files and "astra.launch" not in files
     default = load("cases", "tutorial_2")
     assert "astra.launch" in [p.name for p in default.files]
+
+
+@pytest.mark.parametrize("name", CASES)
+def test_args_of_every_node_match_roslaunch(name: str) -> None:
+    """`--args NODE`: environment, launch-prefix, args, remaps, __name, as
+    roslaunch printed them (its executable path recorded as PROGRAM)."""
+    plan = load("cases", name)
+    lines = expected(f"{name}.args").splitlines(keepends=True)
+    assert len(lines) == len(plan.nodes)
+    for line in lines:
+        node, want = line.split("\t", 1)
+        assert dump.node_args(plan, node, lambda n: ["PROGRAM"], ENVIRON) == want
