@@ -1,0 +1,65 @@
+"""Helpers shared by the graph inspection commands (node, topic, service).
+
+Not a command module itself. Nothing here imports rclpy at import time:
+`catkinpy node --help` must stay as fast as `catkinpy --help`.
+"""
+
+from __future__ import annotations
+
+import sys
+from collections.abc import Iterable, Iterator
+from typing import TYPE_CHECKING
+
+import typer
+
+if TYPE_CHECKING:
+    from catkinpy.ros.graph import Graph
+
+
+def group(name: str, help_text: str) -> typer.Typer:
+    return typer.Typer(
+        name=name,
+        help=help_text,
+        no_args_is_help=True,
+        add_completion=False,
+        rich_markup_mode=None,
+        context_settings={"help_option_names": ["-h", "--help"]},
+    )
+
+
+def open_graph(verb: str) -> Graph:
+    from catkinpy.ros.graph import Graph
+
+    return Graph(verb)
+
+
+def warn(text: str) -> None:
+    print(text, file=sys.stderr, flush=True)
+
+
+def bound(timeout: float) -> float | None:
+    """--timeout 0 (or less) means wait forever."""
+    return timeout if timeout > 0 else None
+
+
+def stream(chunks: Iterable[str], suffix: str = "") -> None:
+    """Print each chunk as it comes (flushed, for pipes); a closed pipe
+    (`| head`) ends quietly."""
+    try:
+        for chunk in chunks:
+            sys.stdout.write(chunk + suffix + "\n")
+            sys.stdout.flush()
+    except BrokenPipeError:
+        _quiet_stdout()
+
+
+def _quiet_stdout() -> None:
+    import os
+
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    os.dup2(devnull, sys.stdout.fileno())
+
+
+def bullet_lines(items: Iterable[str]) -> Iterator[str]:
+    for item in items:
+        yield f" * {item}"

@@ -1,0 +1,92 @@
+"""`node list / info / ping` (rosnode)."""
+
+from __future__ import annotations
+
+import typer
+
+from catkinpy.cli.inspect_cmds import group, open_graph
+
+app = group("node", "Inspect running nodes, like rosnode.\n\nExample: catkinpy node list")
+
+
+@app.command("list")
+def node_list() -> None:
+    """List the running nodes.
+
+    Example: catkinpy node list
+    """
+    with open_graph("node_list") as graph:
+        nodes = graph.settle().nodes
+    for name in nodes:
+        print(name)
+
+
+def info_text(name: str, pubs: dict[str, list[str]], subs: dict[str, list[str]],
+              srvs: dict[str, list[str]]) -> str:
+    """rosnode info's block (without the `----` rule)."""
+
+    def section(title: str, entries: dict[str, list[str]], typed: bool) -> str:
+        if not entries:
+            return f"\n{title}: None\n"
+        lines = [
+            f" * {topic} [{types[0] if types else 'unknown type'}]" if typed else f" * {topic}"
+            for topic, types in entries.items()
+        ]
+        return f"\n{title}: \n" + "\n".join(lines) + "\n"
+
+    return (
+        f"Node [{name}]"
+        + section("Publications", pubs, True)
+        + section("Subscriptions", subs, True)
+        + section("Services", srvs, False)
+    )
+
+
+@app.command("info")
+def node_info(node: str = typer.Argument(..., metavar="NODE", help="Node name.")) -> None:
+    """Print the topics a node publishes and subscribes to and its services.
+
+    Example: catkinpy node info /astra_camera
+    """
+    with open_graph("node_info") as graph:
+        fqn = graph.find_node(node)
+        found = graph.node_interfaces(fqn)
+    print("-" * 80)
+    print(info_text(fqn, found.publications, found.subscriptions, found.services))
+
+
+@app.command("ping")
+def node_ping(
+    node: str = typer.Argument(..., metavar="NODE", help="Node name."),
+    count: int = typer.Option(0, "-c", "--count", help="Pings to send (default: until Ctrl-C)."),
+) -> None:
+    """Test that a node answers: round trips of its get_parameters service.
+
+    Example: catkinpy node ping -c 3 /astra_camera
+    """
+    import time
+
+    from catkinpy.ros.graph import resolve_name
+    from catkinpy.ros.service_call import ping
+
+    print(f"rosnode: node is [{resolve_name(node)}]")
+    with open_graph("node_ping") as graph:
+        fqn = graph.find_node(node)
+        timeout = 3.0
+        print(f"pinging {fqn} with a timeout of {timeout}s", flush=True)
+        times: list[float] = []
+        try:
+            while True:
+                times.append(ping(graph, fqn, timeout))
+                print(f"reply from {fqn}\ttime={times[-1]:f}ms", flush=True)
+                if count and len(times) >= count:
+                    break
+                time.sleep(1.0)
+        except KeyboardInterrupt:
+            pass
+    if len(times) > 1:
+        print(f"ping average: {sum(times) / len(times):f}ms")
+
+
+def register(root: typer.Typer) -> None:
+    root.add_typer(app, name="node")

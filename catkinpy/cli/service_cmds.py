@@ -1,0 +1,85 @@
+"""`service list / type / info / call` (rosservice)."""
+
+from __future__ import annotations
+
+import typer
+
+from catkinpy.cli.inspect_cmds import group, open_graph
+
+app = group("service", "Inspect and call services, like rosservice.\n\n"
+            "Example: catkinpy service call /tutorial_pkg_node/saved_images")
+
+
+@app.command("list")
+def service_list(
+    nodes: bool = typer.Option(False, "-n", "--nodes", help="Also print the nodes serving them."),
+) -> None:
+    """List the services of the running nodes.
+
+    Example: catkinpy service list
+    """
+    with open_graph("service_list") as graph:
+        snapshot = graph.settle()
+        serving = {s: graph.service_nodes(s, snapshot) for s in snapshot.services} if nodes else {}
+    for service in sorted(snapshot.services):
+        print(f"{service} {','.join(serving[service])}" if nodes else service)
+
+
+@app.command("type")
+def service_type(service: str = typer.Argument(..., metavar="SERVICE")) -> None:
+    """Print the type of a service.
+
+    Example: catkinpy service type /tutorial_pkg_node/saved_images
+    """
+    from catkinpy.ros.interfaces import ros1_name
+
+    with open_graph("service_type") as graph:
+        _, ros2_type = graph.find_service(service)
+    print(ros1_name(ros2_type))
+
+
+@app.command("info")
+def service_info(service: str = typer.Argument(..., metavar="SERVICE")) -> None:
+    """Print the node serving a service, its type and its request fields.
+
+    Example: catkinpy service info /tutorial_pkg_node/saved_images
+    """
+    from catkinpy.ros.convert import fields_of
+    from catkinpy.ros.interfaces import ros1_name, service_class
+
+    with open_graph("service_info") as graph:
+        name, ros2_type = graph.find_service(service)
+        serving = graph.service_nodes(name, graph.settle(minimum=0.0, quiet=0.1))
+    request = service_class(ros2_type).Request
+    print(f"Node: {', '.join(serving) or 'unknown'}")
+    print(f"Type: {ros1_name(ros2_type)}")
+    print(f"Args: {' '.join(n for n, _ in fields_of(request))}")
+
+
+@app.command("call")
+def service_call(
+    service: str = typer.Argument(..., metavar="SERVICE"),
+    values: list[str] | None = typer.Argument(  # noqa: B008
+        None, metavar="YAML", help="Request fields, e.g. 'data: true'.", show_default=False
+    ),
+    verbose: bool = typer.Option(False, "-v", "--verbose", help="Print the request too."),
+    timeout: float = typer.Option(5.0, "--timeout", help="Seconds to wait for the service."),
+) -> None:
+    """Call a service and print its response as YAML.
+
+    Example: catkinpy service call /tutorial_pkg_node/saved_images
+    """
+    from catkinpy.ros.convert import format_message, values_from_args
+    from catkinpy.ros.service_call import call_service
+
+    request_values = values_from_args(values or [])
+    with open_graph("service_call") as graph:
+        _, request, response = call_service(graph, service, request_values, timeout=timeout)
+    if verbose:
+        print(format_message(request))
+        print("---")
+    print(format_message(response))
+
+
+def register(root: typer.Typer) -> None:
+    root.add_typer(app, name="service")

@@ -1,0 +1,169 @@
+"""`topic list / info / type / echo / hz / bw / pub` (rostopic)."""
+
+from __future__ import annotations
+
+import typer
+
+from catkinpy.cli.inspect_cmds import bound, group, open_graph, stream, warn
+
+app = group("topic", "Inspect and use topics, like rostopic.\n\nExample: catkinpy topic list -v")
+
+TIMEOUT_HELP = "Seconds to wait for a publisher and the first message (0: forever)."
+
+
+@app.command("list")
+def topic_list(
+    verbose: bool = typer.Option(False, "-v", "--verbose", help="Types and endpoint counts."),
+) -> None:
+    """List the topics of the running nodes.
+
+    Example: catkinpy topic list -v
+    """
+    from catkinpy.ros.interfaces import ros1_name
+
+    with open_graph("topic_list") as graph:
+        snapshot = graph.settle()
+        endpoints = {t: graph.topic_endpoints(t) for t in snapshot.topics} if verbose else {}
+    if not verbose:
+        for topic in sorted(snapshot.topics):
+            print(topic)
+        return
+
+    def lines(index: int, noun: str) -> list[str]:
+        out = []
+        for topic, types in sorted(snapshot.topics.items()):
+            count = len(endpoints[topic][index])
+            if count:
+                plural = f"{count} {noun}s" if count > 1 else f"1 {noun}"
+                out.append(f" * {topic} [{ros1_name(types[0])}] {plural}")
+        return out
+
+    print("\nPublished topics:")
+    print("\n".join(lines(0, "publisher")))
+    print("\nSubscribed topics:")
+    print("\n".join(lines(1, "subscriber")))
+    print("")
+
+
+@app.command("type")
+def topic_type(topic: str = typer.Argument(..., metavar="TOPIC")) -> None:
+    """Print the message type of a topic.
+
+    Example: catkinpy topic type /camera/rgb/image_raw
+    """
+    from catkinpy.ros.interfaces import ros1_name
+
+    with open_graph("topic_type") as graph:
+        _, ros2_type = graph.find_topic(topic)
+    print(ros1_name(ros2_type))
+
+
+@app.command("info")
+def topic_info(topic: str = typer.Argument(..., metavar="TOPIC")) -> None:
+    """Print a topic's type, publishers and subscribers.
+
+    Example: catkinpy topic info /camera/rgb/image_raw
+    """
+    from catkinpy.ros.interfaces import ros1_name
+
+    with open_graph("topic_info") as graph:
+        name, ros2_type = graph.find_topic(topic)
+        graph.settle(minimum=0.0, quiet=0.1, deadline=graph._age() + 0.4)
+        pubs, subs = graph.topic_endpoints(name)
+    text = f"Type: {ros1_name(ros2_type)}\n\n"
+    for title, nodes in (("Publishers", pubs), ("Subscribers", subs)):
+        if nodes:
+            text += f"{title}: \n" + "".join(f" * {n}\n" for n in nodes) + "\n"
+        else:
+            text += f"{title}: None\n\n"
+    print(text, end="")
+
+
+@app.command("echo")
+def topic_echo(
+    topic: str = typer.Argument(..., metavar="TOPIC"),
+    count: int = typer.Option(0, "-n", help="Print N messages and exit (default: until Ctrl-C)."),
+    noarr: bool = typer.Option(False, "--noarr", help="Show arrays as their type and length."),
+    timeout: float = typer.Option(10.0, "--timeout", help=TIMEOUT_HELP),
+) -> None:
+    """Print the messages of a topic as YAML documents.
+
+    Example: catkinpy topic echo -n 1 /tutorial_pkg_node/brightness
+    """
+    from catkinpy.ros.echo import echo
+
+    with open_graph("topic_echo") as graph:
+        messages = echo(
+            graph, topic, count=count or None, timeout=bound(timeout), noarr=noarr,
+            on_waiting=warn,
+        )
+        stream(messages, suffix="\n---")
+
+
+@app.command("hz")
+def topic_hz(
+    topic: str = typer.Argument(..., metavar="TOPIC"),
+    window: int = typer.Option(-1, "-w", "--window", help="Messages to average over."),
+    timeout: float = typer.Option(10.0, "--timeout", help="Seconds to wait for a publisher."),
+) -> None:
+    """Print a topic's publishing rate every second.
+
+    Example: catkinpy topic hz /camera/rgb/image_raw
+    """
+    from catkinpy.ros.hz import hz
+
+    with open_graph("topic_hz") as graph:
+        stream(hz(graph, topic, window=window, timeout=bound(timeout), on_waiting=warn,
+                  on_subscribed=print))
+
+
+@app.command("bw")
+def topic_bw(
+    topic: str = typer.Argument(..., metavar="TOPIC"),
+    window: int = typer.Option(100, "-w", "--window", help="Messages to average over."),
+    timeout: float = typer.Option(10.0, "--timeout", help="Seconds to wait for a publisher."),
+) -> None:
+    """Print the bandwidth a topic uses every second.
+
+    Example: catkinpy topic bw /camera/rgb/image_raw
+    """
+    from catkinpy.ros.hz import bw
+
+    with open_graph("topic_bw") as graph:
+        stream(bw(graph, topic, window=window, timeout=bound(timeout), on_waiting=warn,
+                  on_subscribed=print))
+
+
+@app.command("pub")
+def topic_pub(
+    topic: str = typer.Argument(..., metavar="TOPIC"),
+    msg_type: str = typer.Argument(..., metavar="TYPE", help="e.g. std_msgs/UInt8"),
+    values: list[str] | None = typer.Argument(  # noqa: B008
+        None, metavar="YAML", help="Field values, e.g. 'data: 5'.", show_default=False
+    ),
+    rate: float = typer.Option(0.0, "-r", "--rate", help="Publish at HZ until Ctrl-C."),
+    once: bool = typer.Option(False, "-1", "--once", help="Publish once and exit."),
+) -> None:
+    """Publish a message given as YAML: latched until Ctrl-C, once (-1), or at a rate (-r).
+
+    Example: catkinpy topic pub -1 /brightness std_msgs/UInt8 'data: 120'
+    """
+    from catkinpy.ros.convert import values_from_args
+    from catkinpy.ros.publish import ONCE_DELAY, build_message, publish_at_rate, publish_once
+
+    msg = build_message(msg_type, values_from_args(values or []))
+    with open_graph("topic_pub") as graph:
+        if rate > 0:
+            for _ in publish_at_rate(graph, topic, msg, rate):
+                pass
+        elif once:
+            print(f"publishing and latching message for {ONCE_DELAY} seconds", flush=True)
+            publish_once(graph, topic, msg)
+        else:
+            print("publishing and latching message. Press ctrl-C to terminate", flush=True)
+            publish_once(graph, topic, msg)
+            graph.wait_until(lambda: False, None)
+
+
+def register(root: typer.Typer) -> None:
+    root.add_typer(app, name="topic")

@@ -1,0 +1,363 @@
+"""A CLI process's view of the live ROS 2 graph.
+
+Each command joins the graph with its own context and a hidden node
+(`_catkinpy_<verb>_<pid>`: a leading underscore hides it from listings, as
+ros2cli's daemon does), waits until discovery has settled, and answers.
+
+Discovery has no "done" signal: rclpy exposes no graph guard condition, and
+a participant that was found late simply appears later. So `settle` polls
+the graph and answers once (1) every participant whose endpoints are known
+has told its node names (each has one `ros_discovery_info` writer; node
+names arrive on that topic, ~0.1 s after the endpoints), (2) nothing changed
+for a quiet period and (3) a minimum time has passed: a participant that
+missed our first announcements is only found at its next periodic
+announcement, every 0.5 s with the Fast DDS profile catkinpy ships (3 s
+without it), so before that a fresh process's view can be complete-looking
+and still miss a node. All bounded by a deadline.
+
+On one host there is a better signal: RTPS participants bind well-known UDP
+ports (7400 + 250 * domain + 10 + 2 * participant id, the metatraffic
+unicast port), so /proc/net/udp tells how many participants of our domain
+are alive on this machine before DDS has told us anything. `settle` waits
+until discovery has found at least that many; with
+ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST that is the whole graph, so it can
+answer as soon as the numbers match instead of after a fixed minimum.
+"""
+
+from __future__ import annotations
+
+import difflib
+import os
+import time
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass, field
+from pathlib import Path
+from types import TracebackType
+from typing import Any
+
+from catkinpy.errors import RosError
+from catkinpy.ros.interfaces import ros1_name
+
+POLL = 0.02
+SETTLE_MIN = 0.6
+SETTLE_QUIET = 0.1
+SETTLE_DEADLINE = 1.5
+DISCOVERY_TOPIC = "ros_discovery_info"
+
+
+def local_participants(domain_id: int) -> int | None:
+    """How many RTPS participants of `domain_id` run on this machine (counted
+    by their bound metatraffic unicast ports), or None when unknown."""
+    base = 7400 + 250 * domain_id
+    ports: set[int] = set()
+    for table in ("/proc/net/udp", "/proc/net/udp6"):
+        try:
+            lines = Path(table).read_text(encoding="ascii").splitlines()[1:]
+        except OSError:
+            continue
+        for line in lines:
+            fields = line.split()
+            if len(fields) > 1:
+                ports.add(int(fields[1].rsplit(":", 1)[1], 16))
+    if not ports:
+        return None
+    return sum(1 for offset in range(10, 250, 2) if base + offset in ports)
+
+
+def _localhost_only() -> bool:
+    return os.environ.get("ROS_AUTOMATIC_DISCOVERY_RANGE", "").upper() == "LOCALHOST"
+
+
+def _fqn(name: str, namespace: str) -> str:
+    return namespace.rstrip("/") + "/" + name
+
+
+def resolve_name(name: str) -> str:
+    """A graph name as the user typed it, made absolute (`talker` -> `/talker`)."""
+    name = name.strip()
+    if not name.startswith("/"):
+        name = "/" + name
+    return name.rstrip("/") or "/"
+
+
+def is_hidden(name: str) -> bool:
+    return any(part.startswith("_") for part in name.split("/") if part)
+
+
+@dataclass(frozen=True)
+class Snapshot:
+    """Nodes (fully qualified), topics and services with their ROS 2 type names."""
+
+    nodes: tuple[str, ...] = ()
+    topics: dict[str, list[str]] = field(default_factory=dict)
+    services: dict[str, list[str]] = field(default_factory=dict)
+
+    def key(self) -> tuple[object, ...]:
+        return (
+            self.nodes,
+            tuple(sorted((k, tuple(v)) for k, v in self.topics.items())),
+            tuple(sorted((k, tuple(v)) for k, v in self.services.items())),
+        )
+
+
+@dataclass(frozen=True)
+class NodeInterfaces:
+    """What one node offers: topic/service name -> ROS 1 type names."""
+
+    name: str
+    publications: dict[str, list[str]]
+    subscriptions: dict[str, list[str]]
+    services: dict[str, list[str]]
+
+
+def not_found(what: str, name: str, known: Iterable[str], hint: str) -> RosError:
+    """An unknown-name error listing close matches (difflib)."""
+    candidates = sorted(set(known))
+    bare = {c.rsplit("/", 1)[-1]: c for c in candidates}
+    close = difflib.get_close_matches(name, candidates, n=3, cutoff=0.5)
+    close += [bare[c] for c in difflib.get_close_matches(name.rsplit("/", 1)[-1], list(bare), n=3)]
+    close = list(dict.fromkeys(close))[:3]
+    if close:
+        hint = f"did you mean {', '.join(close)}?"
+    return RosError(f"unknown {what} [{name}]", hint=hint)
+
+
+class Graph:
+    """Joins the graph on the current ROS_DOMAIN_ID for one command."""
+
+    def __init__(self, verb: str) -> None:
+        from catkinpy.ros.process import prepare_cli_environment
+
+        prepare_cli_environment()
+        import rclpy
+        from rclpy.context import Context
+        from rclpy.signals import SignalHandlerOptions
+
+        self.context = Context()
+        # Our own SIGINT handling: Ctrl-C is a KeyboardInterrupt the CLI turns into exit 130.
+        rclpy.init(context=self.context, signal_handler_options=SignalHandlerOptions.NO)
+        safe_verb = "".join(c if c.isalnum() else "_" for c in verb)
+        self.node: Any = rclpy.create_node(
+            f"_catkinpy_{safe_verb}_{os.getpid()}",
+            context=self.context,
+            start_parameter_services=False,
+            enable_rosout=False,
+        )
+        from rclpy.executors import SingleThreadedExecutor
+
+        self.executor = SingleThreadedExecutor(context=self.context)
+        self.executor.add_node(self.node)
+        self.own_name = _fqn(self.node.get_name(), self.node.get_namespace())
+        self.started = time.monotonic()
+        self.domain_id: int = self.context.get_domain_id()
+
+    def __enter__(self) -> Graph:
+        return self
+
+    def __exit__(
+        self,
+        exc_type: type[BaseException] | None,
+        exc: BaseException | None,
+        tb: TracebackType | None,
+    ) -> None:
+        self.close()
+
+    def close(self) -> None:
+        try:
+            self.executor.shutdown(timeout_sec=0.5)
+            self.node.destroy_node()
+        finally:
+            from rclpy.utilities import try_shutdown
+
+            try_shutdown(context=self.context)
+
+    # ------------------------------------------------------------ waiting
+
+    def spin(self, seconds: float) -> None:
+        """Run callbacks for `seconds` (at least one pass)."""
+        end = time.monotonic() + seconds
+        while True:
+            left = end - time.monotonic()
+            self.executor.spin_once(timeout_sec=max(0.0, min(POLL, left)))
+            if left <= 0:
+                return
+
+    def wait_until(self, condition: Callable[[], object], timeout: float | None) -> bool:
+        """Spin until `condition()` is truthy; False when `timeout` passes
+        (None: wait until Ctrl-C)."""
+        end = None if timeout is None else time.monotonic() + timeout
+        while True:
+            if condition():
+                return True
+            left = POLL if end is None else end - time.monotonic()
+            if left <= 0:
+                return False
+            # One pass: returns as soon as a callback ran, so replies are seen at once.
+            self.executor.spin_once(timeout_sec=min(POLL, left))
+
+    # ------------------------------------------------------------ queries
+
+    def snapshot(self) -> Snapshot:
+        nodes = tuple(
+            sorted(
+                fqn
+                for fqn in (_fqn(n, ns) for n, ns in self.node.get_node_names_and_namespaces())
+                if fqn != self.own_name and not is_hidden(fqn)
+            )
+        )
+        topics = {
+            n: list(t) for n, t in self.node.get_topic_names_and_types() if not is_hidden(n)
+        }
+        services = {
+            n: list(t) for n, t in self.node.get_service_names_and_types() if not is_hidden(n)
+        }
+        return Snapshot(nodes, topics, services)
+
+    def settle(
+        self,
+        quiet: float = SETTLE_QUIET,
+        minimum: float = SETTLE_MIN,
+        deadline: float = SETTLE_DEADLINE,
+    ) -> Snapshot:
+        """The graph once it stopped changing for `quiet` seconds (and at least
+        `minimum` seconds after joining), or as it is at `deadline`."""
+        if minimum == SETTLE_MIN and _localhost_only() and self.domain_id is not None:
+            # The port count covers the whole graph: no need to wait for late announcements.
+            minimum = 0.0
+        current = self.snapshot()
+        changed = time.monotonic()
+        while True:
+            now = time.monotonic()
+            age = now - self.started
+            if age >= deadline or (
+                age >= minimum and now - changed >= quiet and self._names_complete()
+            ):
+                return current
+            self.spin(POLL)
+            latest = self.snapshot()
+            if latest.key() != current.key():
+                current, changed = latest, time.monotonic()
+
+    def _names_complete(self) -> bool:
+        """Whether discovery found every participant running on this host and
+        each of them has told us its node names (one node per participant at
+        least; ours has our node)."""
+        writers = len(self.node.get_publishers_info_by_topic(DISCOVERY_TOPIC, no_mangle=True))
+        expected = local_participants(self.domain_id)
+        if expected is not None and writers < expected:
+            return False
+        return len(self.node.get_node_names_and_namespaces()) >= writers
+
+    def node_interfaces(self, fqn: str) -> NodeInterfaces:
+        namespace, _, name = fqn.rpartition("/")
+        namespace = namespace or "/"
+
+        def collect(query: Callable[[str, str], list[tuple[str, list[str]]]]) -> dict[
+            str, list[str]
+        ]:
+            try:
+                pairs = query(name, namespace)
+            except Exception:  # the node left between listing and asking
+                return {}
+            return {topic: [ros1_name(t) for t in types] for topic, types in sorted(pairs)}
+
+        return NodeInterfaces(
+            fqn,
+            collect(self.node.get_publisher_names_and_types_by_node),
+            collect(self.node.get_subscriber_names_and_types_by_node),
+            collect(self.node.get_service_names_and_types_by_node),
+        )
+
+    def topic_endpoints(self, topic: str) -> tuple[list[str], list[str]]:
+        """(publisher nodes, subscriber nodes) of a topic, fully qualified, sorted."""
+
+        def names(infos: list[Any]) -> list[str]:
+            found = (_fqn(i.node_name, i.node_namespace) for i in infos)
+            return sorted({n for n in found if n != self.own_name and not is_hidden(n)})
+
+        return (
+            names(self.node.get_publishers_info_by_topic(topic)),
+            names(self.node.get_subscriptions_info_by_topic(topic)),
+        )
+
+    def service_nodes(self, service: str, snapshot: Snapshot) -> list[str]:
+        """The nodes that serve `service` (ROS 2 gives no service->node query)."""
+        return [
+            n for n in snapshot.nodes if service in self.node_interfaces(n).services
+        ]
+
+    # ------------------------------------------------------------ lookups
+
+    def find_node(self, name: str, timeout: float = 2.0) -> str:
+        """The fully qualified name of a running node, waiting up to `timeout`
+        for it to be discovered; RosError with close matches otherwise."""
+        fqn = resolve_name(name)
+        if self.wait_until(lambda: fqn in self.snapshot().nodes, timeout):
+            self.settle(minimum=0.0, quiet=0.1, deadline=self._age() + 0.5)
+            return fqn
+        raise not_found("node", fqn, self.snapshot().nodes, "list the nodes: catkinpy node list")
+
+    def find_topic(self, name: str, timeout: float = 2.0) -> tuple[str, str]:
+        """(topic, ROS 2 type name) of a topic known to the graph."""
+        topic = resolve_name(name)
+        if self.wait_until(lambda: topic in self.snapshot().topics, timeout):
+            return topic, self.snapshot().topics[topic][0]
+        raise not_found(
+            "topic", topic, self.snapshot().topics, "list the topics: catkinpy topic list"
+        )
+
+    def find_service(self, name: str, timeout: float = 2.0) -> tuple[str, str]:
+        """(service, ROS 2 type name) of a service known to the graph."""
+        service = resolve_name(name)
+        if self.wait_until(lambda: service in self.snapshot().services, timeout):
+            return service, self.snapshot().services[service][0]
+        raise not_found(
+            "service", service, self.snapshot().services, "list the services: catkinpy service list"
+        )
+
+    def _age(self) -> float:
+        return time.monotonic() - self.started
+
+    def wait_for_publisher(
+        self, name: str, timeout: float | None, on_waiting: Callable[[str], None]
+    ) -> tuple[str, str]:
+        """(topic, ROS 2 type) once `name` has a publisher, telling `on_waiting`
+        once if it has none yet (like rostopic); RosError after `timeout`."""
+        topic = resolve_name(name)
+
+        def published() -> bool:
+            return bool(self.node.get_publishers_info_by_topic(topic))
+
+        if not self.wait_until(published, min(timeout or SETTLE_DEADLINE, SETTLE_DEADLINE)):
+            on_waiting(f"WARNING: topic [{topic}] does not appear to be published yet")
+            left = None if timeout is None else max(0.0, timeout - self._age())
+            if not self.wait_until(published, left):
+                known = self.snapshot().topics
+                error = not_found("topic", topic, known, "start the node that publishes it")
+                if topic in known:
+                    error = RosError(
+                        f"no publisher on [{topic}] within {timeout:.1f} s",
+                        hint="start the node that publishes it, or give --timeout more seconds",
+                    )
+                raise error
+        infos = self.node.get_publishers_info_by_topic(topic)
+        return topic, str(infos[0].topic_type)
+
+    def subscription_qos(self, topic: str, depth: int = 10) -> Any:
+        """A QoS that matches every current publisher of `topic`: reliable and
+        transient-local only when all of them are (so latched data arrives)."""
+        from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+
+        infos = self.node.get_publishers_info_by_topic(topic)
+        reliable = bool(infos) and all(
+            i.qos_profile.reliability == ReliabilityPolicy.RELIABLE for i in infos
+        )
+        latched = bool(infos) and all(
+            i.qos_profile.durability == DurabilityPolicy.TRANSIENT_LOCAL for i in infos
+        )
+        make: Any = QoSProfile
+        return make(
+            depth=depth,
+            reliability=ReliabilityPolicy.RELIABLE if reliable else ReliabilityPolicy.BEST_EFFORT,
+            durability=DurabilityPolicy.TRANSIENT_LOCAL if latched else DurabilityPolicy.VOLATILE,
+        )

@@ -1,0 +1,1 @@
+"""Small node scripts the inspection tests run as real processes."""
