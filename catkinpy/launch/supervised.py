@@ -1,0 +1,328 @@
+"""The supervision loop (roslaunch's ProcessMonitor, in one thread): start
+processes, pump their output, react to deaths, and stop them all with
+SIGINT → SIGTERM → SIGKILL. Works on ProcessSpecs, knows nothing of plans.
+"""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import time
+from collections.abc import Iterable
+from dataclasses import dataclass
+from types import FrameType
+from typing import IO, Any, Protocol
+
+from catkinpy.launch.log_files import RunFiles
+from catkinpy.launch.output_pipes import OutputPumps
+from catkinpy.launch.spawn import ProcessSpec, start_process
+
+PERIOD = 0.05  # seconds between checks of the processes (roslaunch: 0.1)
+KILL_WAIT = 1.0  # how long to wait for SIGKILLed processes to be reaped
+STOP_SIGNALS = (signal.SIGINT, signal.SIGTERM, signal.SIGHUP)
+# Exit statuses that count as a clean stop after our SIGINT/SIGTERM:
+# exit 0, killed by the signal, or the shell convention 128 + signal.
+CLEAN_STOP = {0, -signal.SIGINT, -signal.SIGTERM, 128 + signal.SIGINT, 128 + signal.SIGTERM}
+
+
+class ConsoleLike(Protocol):
+    @property
+    def out(self) -> Any: ...
+    @property
+    def err(self) -> Any: ...
+    @property
+    def log(self) -> list[Any]: ...
+
+
+@dataclass
+class _Proc:
+    spec: ProcessSpec
+    popen: subprocess.Popen[bytes] | None = None
+    pipe: int | None = None
+    restart_at: float | None = None
+    ended: bool = False  # for good: no restart coming
+    runs: int = 0
+
+    def alive(self) -> bool:
+        return self.popen is not None and self.popen.poll() is None
+
+
+class Supervisor:
+    def __init__(
+        self,
+        sigint_timeout: float,
+        sigterm_timeout: float,
+        console: ConsoleLike,
+        files: RunFiles | None,
+    ) -> None:
+        self.sigint_timeout = sigint_timeout
+        self.sigterm_timeout = sigterm_timeout
+        self.console = console
+        self.files = files
+        self.bold = False
+        self.failed = False  # the exit status is 1
+        self.errors: list[str] = []  # "Shutdown errors:" lines
+        self.stop_requests = 0
+        self.shutting_down = False
+        self.procs: list[_Proc] = []
+        self.groups: set[int] = set()
+        self.pumps = OutputPumps()
+
+    # -- console ---------------------------------------------------------
+    def out(self, text: str, bold: bool = False) -> None:
+        line = text + "\n"
+        shown = f"\033[1m{text}\033[0m\n" if bold and self.bold else line
+        self.console.out(shown)
+        for log in self.console.log:
+            log(line)
+
+    def err(self, text: str) -> None:
+        line = text + "\n"
+        self.console.err(line)
+        for log in self.console.log:
+            log(line)
+
+    def start_failed(self, name: str, message: str, hint: str | None = None) -> None:
+        self.failed = True
+        self.err(f"ERROR: {message}")
+        if hint:
+            self.err(f"hint: {hint}")
+
+    def request_stop(self) -> None:
+        self.stop_requests += 1
+
+    # -- running ---------------------------------------------------------
+    def run(
+        self,
+        core: ProcessSpec | None,
+        nodes: Iterable[ProcessSpec],
+        handle_signals: bool = True,
+    ) -> int:
+        """Start `core` (if any) then `nodes`, supervise until the launch
+        ends; returns the exit status."""
+        previous = self._install_handlers() if handle_signals else {}
+        try:
+            if core is not None:
+                self._launch(_Proc(core))
+            started = 0
+            for spec in nodes:
+                if self.stop_requests:
+                    break
+                started += self._launch(_Proc(spec))
+            if not self.stop_requests:
+                self._monitor(started, has_core=core is not None)
+            self._shutdown()
+        finally:
+            self._kill_leftovers()
+            self.pumps.close_all()
+            for sig, handler in previous.items():
+                signal.signal(sig, handler)
+        return 1 if self.failed else 0
+
+    def _install_handlers(self) -> dict[int, Any]:
+        previous: dict[int, Any] = {}
+
+        def handler(signum: int, frame: FrameType | None) -> None:
+            self.request_stop()
+
+        try:
+            for sig in STOP_SIGNALS:
+                previous[sig] = signal.signal(sig, handler)
+        except ValueError:  # not the main thread: the caller stops us
+            pass
+        return previous
+
+    def _launch(self, proc: _Proc) -> int:
+        """Start (or restart) `proc`; 1 if it runs."""
+        spec = proc.spec
+        stdout: int | IO[bytes]
+        stderr: int | IO[bytes]
+        handles: list[IO[bytes]] = []
+        if spec.output == "screen" or self.files is None:
+            stdout, stderr = subprocess.PIPE, subprocess.STDOUT
+        else:
+            mode = "ab" if spec.respawn else "wb"
+            handles = [
+                open(self.files.stdout_log(spec.name), mode),  # noqa: SIM115
+                open(self.files.stderr_log(spec.name), mode),  # noqa: SIM115
+            ]
+            stdout, stderr = handles
+        try:
+            proc.popen = start_process(spec, stdout, stderr)
+        except OSError as error:
+            proc.ended = True
+            self.start_failed(
+                spec.name, f"cannot launch [{' '.join(spec.argv)}]: {error.strerror or error}",
+                "check that the executable exists and is executable (or fix launch-prefix)",
+            )  # fmt: skip
+            return 0
+        finally:
+            for handle in handles:
+                handle.close()
+        if proc not in self.procs:
+            self.procs.append(proc)
+        proc.runs += 1
+        proc.restart_at = None
+        self.groups.add(proc.popen.pid)
+        if proc.popen.stdout is not None:
+            # The pumps read a raw fd of their own; the file object goes.
+            proc.pipe = os.dup(proc.popen.stdout.fileno())
+            proc.popen.stdout.close()
+            proc.popen.stdout = None
+            self.pumps.add(proc.pipe, self.console.out)
+        self.out(f"process[{spec.name}]: started with pid [{proc.popen.pid}]", bold=True)
+        if proc.runs == 1:
+            for note in spec.notes:
+                self.out(note)
+            if spec.output != "screen" and self.files is not None and not spec.core:
+                self.out(f"[{spec.name}] output in {self.files.log_pattern(spec.name)}")
+        return 1
+
+    def _monitor(self, started: int, has_core: bool) -> None:
+        if not started:
+            if self.failed or not has_core:
+                if not self.failed:
+                    self.out("No processes to monitor", bold=True)
+                return
+        while not self.stop_requests:
+            self.pumps.wait(PERIOD)
+            now = time.monotonic()
+            for proc in list(self.procs):
+                if proc.popen is not None and proc.popen.poll() is not None:
+                    if self._died(proc, now):
+                        return
+                if proc.restart_at is not None and now >= proc.restart_at:
+                    self.out(f"[{proc.spec.name}] restarting process")
+                    self._launch(proc)
+            nodes = [p for p in self.procs if not p.spec.core]
+            if started and all(p.ended for p in nodes):
+                self.out("all processes on machine have died, roslaunch will exit")
+                return
+
+    def _reap(self, proc: _Proc) -> int:
+        assert proc.popen is not None
+        if proc.pipe is not None:
+            self.pumps.drain(proc.pipe)
+            proc.pipe = None
+        code = proc.popen.wait()
+        proc.popen = None
+        return code
+
+    def _describe(self, proc: _Proc, pid: int, code: int) -> str:
+        if code != 0:
+            command = " ".join(proc.spec.argv)
+            text = f"process has died [pid {pid}, exit code {code}, cmd {command}]."
+        else:
+            text = "process has finished cleanly"
+        if proc.spec.output != "screen" and self.files is not None:
+            text += f"\nlog file: {self.files.log_pattern(proc.spec.name)}"
+        return text
+
+    def _died(self, proc: _Proc, now: float) -> bool:
+        """Report a death; True when it ends the launch (a required node)."""
+        assert proc.popen is not None
+        pid = proc.popen.pid
+        code = self._reap(proc)
+        description = self._describe(proc, pid, code)
+        if proc.spec.required:
+            self.failed = True
+            proc.ended = True
+            bar = "=" * 80
+            self.err(f"{bar}REQUIRED process [{proc.spec.name}] has died!\n{description}\n"
+                     f"Initiating shutdown!\n{bar}")  # fmt: skip
+            return True
+        if code != 0:
+            self.err(f"[{proc.spec.name}] {description}")
+        else:
+            self.out(f"[{proc.spec.name}] {description}", bold=True)
+        if proc.spec.respawn:
+            proc.restart_at = now + max(proc.spec.respawn_delay, 0.0)
+        else:
+            proc.ended = True
+            if code != 0 and not proc.spec.core:
+                self.failed = True
+        return False
+
+    # -- stopping --------------------------------------------------------
+    def _signal(self, proc: _Proc, sig: int) -> None:
+        if proc.popen is None:
+            return
+        try:
+            os.killpg(proc.popen.pid, sig)
+        except (ProcessLookupError, PermissionError):
+            pass
+
+    def _wait_stage(self, procs: list[_Proc], timeout: float) -> None:
+        """Pump output until `procs` are gone, `timeout` passes or another
+        stop request (a second Ctrl-C) asks to escalate now."""
+        requests = self.stop_requests
+        deadline = time.monotonic() + timeout
+        while any(p.alive() for p in procs) and self.stop_requests == requests:
+            left = deadline - time.monotonic()
+            if left <= 0:
+                break
+            self.pumps.wait(min(PERIOD, left))
+
+    def _shutdown(self) -> None:
+        self.shutting_down = True
+        self.out("shutting down processing monitor...")
+        # Nodes in reverse order of start, then the param server (roslaunch
+        # stops its core processes last); all signalled at once, as
+        # roslaunch's killer threads do.
+        order = [p for p in reversed(self.procs) if not p.spec.core]
+        order += [p for p in reversed(self.procs) if p.spec.core]
+        targets = [p for p in order if p.popen is not None]
+        for proc in targets:
+            proc.restart_at = None
+            self.out(f"[{proc.spec.name}] killing on exit")
+        stages = [
+            (signal.SIGINT, self.sigint_timeout),
+            (signal.SIGTERM, self.sigterm_timeout),
+            (signal.SIGKILL, KILL_WAIT),
+        ]
+        for index, (sig, timeout) in enumerate(stages):
+            remaining = [p for p in targets if p.alive()]
+            if not remaining:
+                break
+            for proc in remaining:
+                if index == 1:
+                    self.err(f"[{proc.spec.name}] escalating to SIGTERM")
+                elif index == 2:
+                    self.err(f"[{proc.spec.name}] escalating to SIGKILL")
+                    assert proc.popen is not None
+                    self.errors.append(
+                        f"process[{proc.spec.name}, pid {proc.popen.pid}]: required SIGKILL. "
+                        "May still be running."
+                    )
+                self._signal(proc, sig)
+            self._wait_stage(remaining, timeout)
+        for proc in targets:
+            if proc.popen is None or proc.popen.poll() is None:
+                continue
+            pid = proc.popen.pid
+            code = self._reap(proc)
+            if code not in CLEAN_STOP and code != -signal.SIGKILL:
+                self.errors.append(f"process[{proc.spec.name}, pid {pid}]: exit code {code}")
+        if self.errors:
+            self.failed = True
+            self.err("Shutdown errors:\n" + "\n".join(f" * {e}" for e in self.errors))
+        self.out("... shutting down processing monitor complete")
+        self.out("done", bold=True)
+
+    def _kill_leftovers(self) -> None:
+        """SIGKILL what is left in any group we started (a node's own
+        children, or everything if the loop failed), then reap."""
+        import os
+
+        for group in self.groups:
+            try:
+                os.killpg(group, signal.SIGKILL)
+            except (ProcessLookupError, PermissionError):
+                pass
+        for proc in self.procs:
+            if proc.popen is not None:
+                try:
+                    proc.popen.wait(timeout=KILL_WAIT)
+                except subprocess.TimeoutExpired:
+                    pass

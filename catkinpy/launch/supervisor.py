@@ -1,0 +1,181 @@
+"""Run a LaunchPlan as roslaunch runs one: start every node in document
+order, each in its own process group; stream or log its output; respawn,
+end the launch on a `required` node's death or when every node has exited;
+on Ctrl-C / SIGTERM stop everything (SIGINT, then SIGTERM, then SIGKILL).
+
+`run_plan(plan, options, console) -> exit status` is the entry point; the
+console lines are roslaunch's (pmon.py, nodeprocess.py, launch.py). The
+supervised loop itself is `Supervisor` (supervised.py), which also runs
+plain ProcessSpecs (unit tests, other runners).
+
+Exit status: 0 when every node ended cleanly (exit 0 by itself, or stopped
+by our SIGINT/SIGTERM); 1 when a node could not be started, a required node
+died, a node died with another status, or a node needed SIGKILL.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+from collections.abc import Callable, Iterator, Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import TextIO
+
+from catkinpy.errors import CatkinpyError, LaunchError
+from catkinpy.fsutil import atomic_write
+from catkinpy.launch.log_files import RunFiles, create_run_files
+from catkinpy.launch.param_files import global_params_file, node_params_file
+from catkinpy.launch.plan import LaunchPlan, Node
+from catkinpy.launch.spawn import PackageFinder, ProcessSpec, node_spec, param_server_spec
+from catkinpy.launch.summary import summary_text
+from catkinpy.launch.supervised import Supervisor
+
+DEFAULT_SIGINT_TIMEOUT = 2.0
+DEFAULT_SIGTERM_TIMEOUT = 1.0
+
+
+@dataclass
+class SupervisorOptions:
+    sigint_timeout: float = DEFAULT_SIGINT_TIMEOUT
+    sigterm_timeout: float = DEFAULT_SIGTERM_TIMEOUT
+    environ: Mapping[str, str] | None = None  # default: os.environ
+    cwd: Path | None = None  # default: the current folder
+    run_id: str | None = None  # default: a new UUID
+    bold: bool = False  # roslaunch's bold lines (for a terminal)
+    handle_signals: bool = True  # SIGINT/SIGTERM/SIGHUP stop the launch (main thread only)
+    find_package: PackageFinder | None = None  # default: workspace/index.py find_package
+
+
+@dataclass
+class Console:
+    """Where the supervisor's lines and the screen nodes' output go: `out`
+    and `err` each take text ending in a newline."""
+
+    out: Callable[[str], object]
+    err: Callable[[str], object]
+    log: list[Callable[[str], object]] = field(default_factory=list)
+
+    @classmethod
+    def streams(cls, out: TextIO, err: TextIO) -> Console:
+        def writer(stream: TextIO) -> Callable[[str], object]:
+            def write(text: str) -> None:
+                stream.write(text)
+                stream.flush()
+
+            return write
+
+        return cls(writer(out), writer(err))
+
+
+def run_plan(plan: LaunchPlan, options: SupervisorOptions, console: Console) -> int:
+    """Run `plan` until it ends or is interrupted; returns the exit status.
+    Raises LaunchError only before anything was started (no log folder)."""
+    environ = dict(os.environ if options.environ is None else options.environ)
+    cwd = options.cwd or Path.cwd()
+    try:
+        files = create_run_files(environ, options.run_id)
+    except OSError as error:
+        raise LaunchError(
+            f"cannot create the launch's log folder: {error}",
+            hint="set ROS_LOG_DIR (or ROS_HOME) to a writable folder",
+        ) from None
+    with open(files.supervisor_log, "a", encoding="utf-8") as log:
+        def tee(text: str) -> None:
+            log.write(text)
+            log.flush()
+
+        console.log.append(tee)
+        try:
+            return _run(plan, options, console, files, environ, cwd)
+        finally:
+            console.log.remove(tee)
+
+
+def _run(
+    plan: LaunchPlan,
+    options: SupervisorOptions,
+    console: Console,
+    files: RunFiles,
+    environ: dict[str, str],
+    cwd: Path,
+) -> int:
+    supervisor = Supervisor(options.sigint_timeout, options.sigterm_timeout, console, files)
+    supervisor.bold = options.bold
+    supervisor.out(f"... logging to {files.supervisor_log}")
+    supervisor.out("Press Ctrl-C to interrupt")
+    supervisor.out(summary_text(plan))
+    core = _param_server(plan, files, environ, supervisor)
+    finder = options.find_package or _default_finder(cwd, environ)
+
+    def node_specs() -> Iterator[ProcessSpec]:
+        # Resolved one at a time, as roslaunch does: an error shows where it happens.
+        for counter, node in enumerate(plan.nodes, start=1):
+            name = _process_name(node, counter)
+            try:
+                yield _node_spec(plan, node, name, finder, environ, cwd, files, supervisor)
+            except CatkinpyError as error:
+                supervisor.start_failed(
+                    name,
+                    f"cannot launch node of type [{node.package}/{node.executable}]: "
+                    f"{error.message}",
+                    error.hint,
+                )
+
+    return supervisor.run(core, node_specs(), handle_signals=options.handle_signals)
+
+
+def _default_finder(cwd: Path, environ: Mapping[str, str]) -> PackageFinder:
+    from catkinpy.workspace.index import find_package
+
+    return lambda name: find_package(name, cwd=cwd, env=environ)
+
+
+def _process_name(node: Node, counter: int) -> str:
+    """roslaunch's `<ns/name>-<n>`, n counting the launch's nodes from 1."""
+    return f"{node.full_name}-{counter}".lstrip("/")
+
+
+def _param_server(
+    plan: LaunchPlan, files: RunFiles, environ: Mapping[str, str], supervisor: Supervisor
+) -> ProcessSpec | None:
+    params = global_params_file(plan, {"/run_id": files.run_id})
+    if params is None:
+        return None
+    for warning in params.warnings:
+        supervisor.err(f"warning: {warning}")
+    path = files.params_file("catkinpy_param_server")
+    atomic_write(path, params.text)
+    spec = param_server_spec(path, environ, files)
+    spec.notes.append(f"setting /run_id to {files.run_id}")
+    return spec
+
+
+def _node_spec(
+    plan: LaunchPlan,
+    node: Node,
+    name: str,
+    finder: PackageFinder,
+    environ: Mapping[str, str],
+    cwd: Path,
+    files: RunFiles,
+    supervisor: Supervisor,
+) -> ProcessSpec:
+    from catkinpy.launch.spawn import program_argv
+
+    if node.machine not in (None, "", "localhost"):
+        supervisor.err(f"warning: [{name}] machine {node.machine!r}: started on this machine")
+    program = program_argv(node, finder)
+    params = node_params_file(plan, node)
+    params_path = None
+    if params is not None:
+        for warning in params.warnings:
+            supervisor.err(f"warning: {warning}")
+        params_path = files.params_file(name)
+        atomic_write(params_path, params.text)
+    return node_spec(plan, node, name, program, environ, cwd, params_path)
+
+
+def console_for_cli() -> Console:
+    """The console the CLI gives: this process's stdout and stderr."""
+    return Console.streams(sys.stdout, sys.stderr)
