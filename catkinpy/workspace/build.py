@@ -19,7 +19,15 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Protocol
 
-from catkinpy.errors import BuildError, WorkspaceError
+from catkinpy.errors import BuildError
+from catkinpy.workspace.build_checks import (
+    check_layout,
+    check_sources_in_parallel,
+    commented_notes,
+    devel_complete,
+    known_names,
+    select,
+)
 from catkinpy.workspace.build_lock import build_lock
 from catkinpy.workspace.build_state import (
     BuildState,
@@ -96,20 +104,6 @@ class SilentReporter:
         pass
 
 
-def _check_layout(workspace: Workspace) -> None:
-    if not workspace.src.is_dir():
-        raise WorkspaceError(
-            f"{workspace.root} has no src/ folder",
-            hint=f"create it with `mkdir -p {workspace.src}`, then create packages in it",
-        )
-    for folder in (workspace.build, workspace.devel):
-        if folder.exists() and not folder.is_dir():
-            raise BuildError(
-                f"{folder} is a file, but make needs a folder there",
-                hint=f"move or remove {folder}, then run make again",
-            )
-
-
 def _ensure_initialised(src: Path) -> bool:
     """Write src/CMakeLists.txt like catkin_make does for a fresh src/."""
     if (src / TOPLEVEL_MARKER).exists():
@@ -126,66 +120,6 @@ def _templates() -> list[Path]:
     return [folder / name for name in (*SETUP_TEMPLATES.values(), RELAY_TEMPLATE)]
 
 
-def _select(ordered: list[Package], options: MakeOptions) -> list[Package]:
-    if not options.pkgs and not options.only_pkg_with_deps:
-        return ordered
-    from catkinpy.workspace.ordering import select_packages
-
-    chosen: dict[str, Package] = {}
-    if options.only_pkg_with_deps:
-        for pkg in select_packages(ordered, list(options.only_pkg_with_deps), True):
-            chosen[pkg.name] = pkg
-    if options.pkgs:
-        for pkg in select_packages(ordered, list(options.pkgs), False):
-            chosen[pkg.name] = pkg
-    return [pkg for pkg in ordered if pkg.name in chosen]
-
-
-def _known_names(packages: Sequence[Package]) -> set[str]:
-    """Names a dependency may point at besides installed Python packages: the
-    workspace, the bundled underlay and the ROS names catkinpy provides."""
-    from catkinpy.resources import bundled_dir
-    from catkinpy.workspace.discovery import scan_packages
-    from catkinpy.workspace.validate import known_ros_packages
-
-    known = known_ros_packages()
-    known.update(pkg.name for pkg in packages)
-    known.update(pkg.name for pkg in scan_packages(bundled_dir(), bundled=True)[0])
-    return known
-
-
-def _check_sources(packages: Sequence[Package], jobs: int) -> None:
-    """Compile the node sources of `packages`, `jobs` at a time (threads:
-    compile() is quick and a process pool would cost more to start)."""
-    from catkinpy.workspace.validate import check_sources, sources_error
-
-    if jobs <= 1 or len(packages) <= 1:
-        results = [check_sources(pkg) for pkg in packages]
-    else:
-        from concurrent.futures import ThreadPoolExecutor
-
-        with ThreadPoolExecutor(max_workers=min(jobs, len(packages))) as pool:
-            results = list(pool.map(check_sources, packages))
-    error = sources_error(list(zip(packages, results, strict=True)))
-    if error is not None:
-        raise error
-
-
-def _commented_notes(package: Package) -> list[str]:
-    """For a package without executables: the commented-out ones (the
-    tutorial's learner forgot to uncomment add_executable)."""
-    if package.executables:
-        return []
-    declared: set[str] = set()
-    return [
-        f"{package.name}: add_executable({exe.name} ...) at "
-        f"{package.path / 'CMakeLists.txt'}:{exe.line} is commented out; "
-        f"uncomment it to get the node {exe.name}"
-        for exe in package.commented_executables
-        if exe.name not in declared
-    ]
-
-
 def make_workspace(
     root: Path,
     options: MakeOptions | None = None,
@@ -200,7 +134,7 @@ def make_workspace(
     settings = settings or DevelSettings.current()
     started = time.perf_counter()
     workspace = Workspace(Path(os.path.abspath(root)))
-    _check_layout(workspace)
+    check_layout(workspace)
     with build_lock(workspace.build, on_wait=reporter.waiting):
         initialised = _ensure_initialised(workspace.src)
         if initialised:
@@ -274,15 +208,6 @@ def _report_built(reporter: MakeReporter, results: Sequence[PackageResult]) -> N
         reporter.built(result, index, steps)
 
 
-def _devel_complete(workspace: Workspace, pkg: Package) -> bool:
-    """Whether devel/ still holds what make wrote for `pkg` (a learner may
-    have deleted part of it)."""
-    devel = workspace.devel
-    if not (devel / "share" / pkg.name / "package.xml").is_file():
-        return False
-    return all((devel / "lib" / pkg.name / exe.name).is_file() for exe in pkg.executables)
-
-
 def _make_changed(
     workspace: Workspace,
     options: MakeOptions,
@@ -292,12 +217,13 @@ def _make_changed(
     environment: str,
     fingerprints: dict[str, str],
 ) -> tuple[PackageResult, ...]:
+    from catkinpy.workspace import devel_space
     from catkinpy.workspace.discovery import discover_packages
     from catkinpy.workspace.ordering import topological_order
     from catkinpy.workspace.validate import validate_packages
 
     everything = topological_order(discover_packages(workspace.src))
-    selected = _select(everything, options)
+    selected = select(everything, options.pkgs, options.only_pkg_with_deps)
     reporter.order([pkg.name for pkg in selected])
 
     def fingerprint(pkg: Package) -> str:
@@ -309,20 +235,20 @@ def _make_changed(
         for pkg in selected
         if options.force
         or not state.is_unchanged(environment, pkg.name, fingerprint(pkg))
-        or not _devel_complete(workspace, pkg)
+        or not devel_complete(workspace, pkg)
     ]
     # Names and dependencies of every selected package (cheap: a package may
     # lose a dependency without changing); node sources only where changed.
-    validate_packages(selected, _known_names(everything), sources=False)
+    validate_packages(selected, known_names(everything), sources=False)
     jobs = options.jobs if options.jobs is not None else (os.cpu_count() or 1)
-    _check_sources(changed, jobs)
+    check_sources_in_parallel(changed, jobs)
 
     records = {
         pkg.name: PackageRecord(
             folder=str(pkg.path),
             fingerprint=fingerprint(pkg),
             executables=tuple(exe.name for exe in pkg.executables),
-            notes=tuple(_commented_notes(pkg)),
+            notes=tuple(commented_notes(pkg)),
         )
         for pkg in selected
     }
@@ -343,8 +269,11 @@ def _make_changed(
         for pkg in selected
     )
     _report_checked(reporter, results, new_state)
+    rewrite_setup = bool(changed) or state.environment != environment
     try:
-        _write_devel(workspace, changed, set(new_state.order), state, environment, settings)
+        devel_space.write_devel_space(
+            workspace, changed, set(new_state.order), set(state.packages), rewrite_setup, settings
+        )
     except OSError as error:
         raise _write_error(error, workspace.devel, "the devel space") from error
     _report_built(reporter, results)
@@ -362,27 +291,3 @@ def _write_error(error: OSError, folder: Path, what: str) -> BuildError:
         f"cannot write {what}: {where}: {error.strerror or error}",
         hint=f"check that you may write to {folder} (or remove it), then run make again",
     )
-
-
-def _write_devel(
-    workspace: Workspace,
-    changed: list[Package],
-    known: set[str],
-    state: BuildState,
-    environment: str,
-    settings: DevelSettings,
-) -> None:
-    from catkinpy.workspace import devel_space
-
-    setup_missing = any(not (workspace.devel / name).is_file() for name in SETUP_TEMPLATES)
-    if state.environment != environment or setup_missing or changed:
-        devel_space.write_setup_files(workspace, settings)
-    # Marks the build space as catkin does, so nothing treats it as packages.
-    ignore = workspace.build / "CATKIN_IGNORE"
-    if not ignore.exists():
-        ignore.touch()
-    for pkg in changed:
-        devel_space.write_package(workspace, pkg, settings)
-    share = workspace.devel / "share"
-    present = {entry.name for entry in share.iterdir()} if share.is_dir() else set()
-    devel_space.remove_packages(workspace, sorted((set(state.packages) | present) - known))

@@ -151,3 +151,28 @@ def _remove_if_empty(folder: Path) -> None:
     except OSError:
         pass
 
+
+
+def write_devel_space(
+    workspace: Workspace,
+    changed: Iterable[Package],
+    keep: set[str],
+    built_before: set[str],
+    rewrite_setup: bool,
+    settings: DevelSettings,
+) -> None:
+    """Bring devel/ up to date: setup files (when `rewrite_setup` or one is
+    missing), the files of each `changed` package, and nothing left of the
+    packages that are gone (not in `keep`, but built before or in share/)."""
+    devel = workspace.devel
+    if rewrite_setup or any(not (devel / name).is_file() for name in SETUP_TEMPLATES):
+        write_setup_files(workspace, settings)
+    # catkin marks its build space so that nothing looks for packages there.
+    ignore = workspace.build / "CATKIN_IGNORE"
+    if not ignore.exists():
+        ignore.touch()
+    for package in changed:
+        write_package(workspace, package, settings)
+    share = devel / "share"
+    present = {entry.name for entry in share.iterdir()} if share.is_dir() else set()
+    remove_packages(workspace, sorted((built_before | present) - keep))

@@ -1,0 +1,95 @@
+"""The checks of `make` before it writes anything: the workspace layout,
+the package selection, dependencies' known names, node sources (compiled in
+parallel) and the notes a learner gets about commented-out executables."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+from catkinpy.errors import BuildError, WorkspaceError
+from catkinpy.workspace.model import Package, Workspace
+
+
+def check_layout(workspace: Workspace) -> None:
+    """src/ must be a folder; build/ and devel/ folders or absent."""
+    if not workspace.src.is_dir():
+        raise WorkspaceError(
+            f"{workspace.root} has no src/ folder",
+            hint=f"create it with `mkdir -p {workspace.src}`, then create packages in it",
+        )
+    for folder in (workspace.build, workspace.devel):
+        if folder.exists() and not folder.is_dir():
+            raise BuildError(
+                f"{folder} is a file, but make needs a folder there",
+                hint=f"move or remove {folder}, then run make again",
+            )
+
+
+def select(
+    ordered: list[Package], pkgs: Sequence[str], only_pkg_with_deps: Sequence[str]
+) -> list[Package]:
+    """`--pkg` and `--only-pkg-with-deps`: the union of both, in build order."""
+    if not pkgs and not only_pkg_with_deps:
+        return ordered
+    from catkinpy.workspace.ordering import select_packages
+
+    chosen: dict[str, Package] = {}
+    if only_pkg_with_deps:
+        for pkg in select_packages(ordered, list(only_pkg_with_deps), True):
+            chosen[pkg.name] = pkg
+    if pkgs:
+        for pkg in select_packages(ordered, list(pkgs), False):
+            chosen[pkg.name] = pkg
+    return [pkg for pkg in ordered if pkg.name in chosen]
+
+
+def known_names(packages: Sequence[Package]) -> set[str]:
+    """Names a dependency may point at besides installed Python packages: the
+    workspace, the bundled underlay and the ROS names catkinpy provides."""
+    from catkinpy.resources import bundled_dir
+    from catkinpy.workspace.discovery import scan_packages
+    from catkinpy.workspace.validate import known_ros_packages
+
+    known = known_ros_packages()
+    known.update(pkg.name for pkg in packages)
+    known.update(pkg.name for pkg in scan_packages(bundled_dir(), bundled=True)[0])
+    return known
+
+
+def check_sources_in_parallel(packages: Sequence[Package], jobs: int) -> None:
+    """Compile the node sources of `packages`, `jobs` at a time (threads:
+    compile() is quick and a process pool would cost more to start)."""
+    from catkinpy.workspace.validate import check_sources, sources_error
+
+    if jobs <= 1 or len(packages) <= 1:
+        results = [check_sources(pkg) for pkg in packages]
+    else:
+        from concurrent.futures import ThreadPoolExecutor
+
+        with ThreadPoolExecutor(max_workers=min(jobs, len(packages))) as pool:
+            results = list(pool.map(check_sources, packages))
+    error = sources_error(list(zip(packages, results, strict=True)))
+    if error is not None:
+        raise error
+
+
+def commented_notes(package: Package) -> list[str]:
+    """For a package without executables: the commented-out ones (the
+    tutorial's learner forgot to uncomment add_executable)."""
+    if package.executables:
+        return []
+    return [
+        f"{package.name}: add_executable({exe.name} ...) at "
+        f"{package.path / 'CMakeLists.txt'}:{exe.line} is commented out; "
+        f"uncomment it to get the node {exe.name}"
+        for exe in package.commented_executables
+    ]
+
+
+def devel_complete(workspace: Workspace, pkg: Package) -> bool:
+    """Whether devel/ still holds what make wrote for `pkg` (a learner may
+    have deleted part of it)."""
+    devel = workspace.devel
+    if not (devel / "share" / pkg.name / "package.xml").is_file():
+        return False
+    return all((devel / "lib" / pkg.name / exe.name).is_file() for exe in pkg.executables)
