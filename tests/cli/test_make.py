@@ -389,3 +389,23 @@ def test_deleted_relay_comes_back(ws: Path, capsys: pytest.CaptureFixture[str]) 
     assert code == 0 and relay.is_file()
     assert "Built tutorial_pkg (1 executable: tutorial_pkg_node)" in out
     assert "Built other (unchanged)" in out
+
+
+def test_sourced_setup_runs_rosrun_from_anywhere(
+    ws: Path, capsys: pytest.CaptureFixture[str], tmp_path: Path
+) -> None:
+    """The tutorial's `source devel/setup.sh` then `rosrun PKG NODE` in
+    another folder: the package is found through ROS_PACKAGE_PATH."""
+    node = ws / "src" / "tutorial_pkg" / "src" / "tutorial_pkg_node.py"
+    node.write_text("import sys\nprint('node', sys.argv[1:])\n")
+    _make(capsys)
+    env = {k: v for k, v in os.environ.items() if k != "_ROS_WHEELS_BOOTSTRAP_COMPLETE"}
+    env["PATH"] = "/usr/bin:/bin"
+    elsewhere = tmp_path / "elsewhere"
+    elsewhere.mkdir()
+    script = f'. "{ws}/devel/setup.sh" && rosrun tutorial_pkg tutorial_pkg_node __name:=n'
+    done = subprocess.run(
+        ["sh", "-c", script], cwd=elsewhere, env=env, capture_output=True, text=True, timeout=60
+    )
+    assert done.returncode == 0, done.stderr
+    assert done.stdout == "node ['--ros-args', '-r', '__node:=n']\n"
