@@ -135,3 +135,12 @@ def test_inspection_imports_no_rclpy(tmp_path: Path) -> None:
                                "PATH": "/usr/bin:/bin", "PYTHONPATH": str(CORPUS.parent.parent)})
     assert done.returncode == 0, done.stderr
     assert done.stdout.startswith("/camera/camera/height: 480\n")
+
+
+def test_without_an_inspection_option_says_what_to_use(
+    capsys: pytest.CaptureFixture[str],
+) -> None:
+    code, out, err = launch(capsys, "tutorial_pkg", "tutorial_2.launch")
+    assert (code, out) == (2, "")
+    assert err.startswith("catkinpy launch: error: running launch files: use one of "
+                          "--nodes/--args/--dump-params/--files/--ros-args\n")
