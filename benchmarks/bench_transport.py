@@ -31,7 +31,13 @@ REPO = Path(__file__).resolve().parent.parent
 if str(REPO) not in sys.path:
     sys.path.insert(0, str(REPO))
 
-from benchmarks.results import Result, baseline_seconds, catkinpy_argv, repeat_count  # noqa: E402
+from benchmarks.results import (  # noqa: E402
+    Result,
+    baseline,
+    catkinpy_argv,
+    repeat_count,
+    user_environment,
+)
 from catkinpy.ros.process import PROFILE_VARS, node_environment  # noqa: E402
 
 # Outside the tests' domains (1..100), still clear of ephemeral ports.
@@ -293,7 +299,9 @@ def measure_run_start(repeat: int) -> tuple[float, float]:
             )
             return float(out.stdout.split()[0]) - started
 
-        runs = [first_line([*catkinpy_argv(), "run", "bench_pkg", "first_line"], None)
+        # As from a user's shell: catkinpy pays the wheels' re-exec, the node does not.
+        user = user_environment()
+        runs = [first_line([*catkinpy_argv(), "run", "bench_pkg", "first_line"], user)
                 for _ in range(repeat)]
         plain = [first_line([sys.executable, str(node)], env) for _ in range(repeat)]
         return statistics.median(runs), statistics.median(plain)
@@ -334,7 +342,7 @@ def run(tries: int | None = None, frames: int = 150) -> list[Result]:
     with_catkinpy, plain = measure_run_start(repeat_count(10))
     results.append(
         Result(
-            "catkinpy run -> node's first line",
+            "catkinpy run -> node's first line (median)",
             with_catkinpy,
             ratio_limit=6.0,
             note=f"python node.py: {plain * 1000:.0f} ms",
@@ -365,7 +373,7 @@ def main(argv: Sequence[str]) -> int:
     from benchmarks.__main__ import report
 
     results = run(options.tries, 0 if options.discovery_only else options.frames)
-    return 0 if report(results, baseline_seconds()) else 1
+    return 0 if report(results, baseline()) else 1
 
 
 if __name__ == "__main__":
