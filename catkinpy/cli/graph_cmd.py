@@ -1,0 +1,81 @@
+"""`graph` (rqt_graph): the live node/topic graph as text or a picture."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+FORMATS = (".dot", ".gv", ".svg", ".png", ".html", ".htm")
+
+
+def graph_command(
+    output: Annotated[
+        Path | None,
+        typer.Option(
+            "-o", "--output", metavar="FILE", help="Write FILE.svg, .png, .dot or .html."
+        ),
+    ] = None,
+    services: bool = typer.Option(False, "--services", help="Also show services."),
+    topics_only: bool = typer.Option(
+        False, "--topics-only", help="Only nodes and topics (no services, even with --services)."
+    ),
+    show_all: bool = typer.Option(
+        False, "--all", help="Also show /rosout, /parameter_events, parameter services."
+    ),
+    nodes_only: bool = typer.Option(
+        False, "--nodes-only", help="Node -> node edges labelled with topics (rqt: Nodes only)."
+    ),
+    active: bool = typer.Option(
+        False, "--active", help="Only topics with a publisher and a subscriber."
+    ),
+    builtin: bool = typer.Option(
+        False, "--builtin", help="Lay out with catkinpy even if Graphviz `dot` is installed."
+    ),
+) -> None:
+    """Show the running nodes and the topics between them, like rqt_graph.
+
+    Without -o prints one line per topic: publishers --> topic --> subscribers.
+
+    Example: catkinpy graph -o graph.svg
+    """
+    from catkinpy.errors import UsageError
+
+    if output is not None and output.suffix.lower() not in FORMATS:
+        raise UsageError(
+            f"cannot tell the format of {output}",
+            hint="name the file .svg, .png, .dot or .html",
+        )
+    from catkinpy.cli.inspect_cmds import open_graph
+    from catkinpy.graphview.model import build_model
+    from catkinpy.ros.graph_query import query_endpoints
+
+    with open_graph("graph") as graph:
+        found = query_endpoints(graph)
+    model = build_model(
+        found,
+        services=services and not topics_only,
+        show_all=show_all,
+        nodes_only=nodes_only,
+        active_only=active,
+    )
+    if output is None:
+        from catkinpy.graphview.text import render_text
+
+        text = render_text(model)
+        print(text or "no nodes are running", end="" if text else "\n")
+        return
+    from catkinpy.graphview.render import render_file
+
+    data, how = render_file(model, output.suffix.lower(), use_dot=not builtin)
+    from catkinpy.fsutil import atomic_write
+
+    atomic_write(output, data)
+    nodes = len(model.of_kind("node"))
+    topics = len(model.of_kind("topic"))
+    print(f"Wrote {output} ({nodes} nodes, {topics} topics; {how})")
+
+
+def register(root: typer.Typer) -> None:
+    root.command("graph")(graph_command)

@@ -1,0 +1,200 @@
+"""`param list / get / set / dump / load / delete` (rosparam) on live nodes."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import TYPE_CHECKING, Annotated, Any
+
+import typer
+
+from catkinpy.cli.inspect_cmds import group, open_graph
+
+if TYPE_CHECKING:
+    from catkinpy.ros.params import ParamClient
+
+app = group(
+    "param",
+    "Get and set the parameters of running nodes, like rosparam.\n\n"
+    "Names are ROS 1 style: /NODE/PARAM (nested ROS 2 parameters a.b are /NODE/a/b).\n\n"
+    "Example: catkinpy param set /tutorial_pkg_node/print_brightness true",
+)
+
+# `param set /x/offset -5`: a negative number is a value, not an option.
+_VALUES = {"ignore_unknown_options": True, "help_option_names": ["-h", "--help"]}
+
+
+def yaml_text(value: Any) -> str:
+    """A value as rosparam prints it: YAML, without the `...` end marker
+    PyYAML adds after a lone scalar."""
+    import yaml
+
+    text = yaml.safe_dump(value, default_flow_style=False, sort_keys=True)
+    if text.endswith("\n...\n"):
+        text = text[:-5]
+    return text.rstrip("\n")
+
+
+def _client(verb: str) -> tuple[Any, ParamClient]:
+    from catkinpy.ros.params import ParamClient
+
+    graph = open_graph(f"param_{verb}")
+    try:
+        return graph, ParamClient(graph)
+    except BaseException:
+        graph.close()
+        raise
+
+
+def _is_file(arg: str) -> bool:
+    return arg == "-" or arg.endswith((".yaml", ".yml")) or not arg.startswith("/")
+
+
+@app.command("list")
+def param_list(
+    namespace: str = typer.Argument("/", metavar="[NAMESPACE]", help="Only names under this."),
+) -> None:
+    """List every parameter of every running node as /NODE/PARAM.
+
+    Example: catkinpy param list
+    """
+    from catkinpy.ros.param_names import normalize
+
+    graph, client = _client("list")
+    with graph:
+        names = client.all_names()
+    prefix = normalize(namespace)
+    for name in names:
+        if prefix == "/" or name == prefix or name.startswith(prefix + "/"):
+            print(name)
+
+
+@app.command("get")
+def param_get(
+    name: str = typer.Argument(..., metavar="NAME", help="/NODE/PARAM, a node or /."),
+) -> None:
+    """Print a parameter's value as YAML (a node's name: all of its parameters).
+
+    Example: catkinpy param get /tutorial_pkg_node/print_brightness
+    """
+    graph, client = _client("get")
+    with graph:
+        value = client.get(name)
+    print(yaml_text(value))
+
+
+@app.command("set", context_settings=_VALUES)
+def param_set(
+    name: str = typer.Argument(..., metavar="NAME", help="/NODE/PARAM"),
+    value: str = typer.Argument(..., metavar="VALUE", help="A YAML value: true, 30, 1.5, text."),
+) -> None:
+    """Set a parameter of a running node; VALUE is read as YAML (true, 30, 1.5, [1, 2]).
+
+    Example: catkinpy param set /tutorial_pkg_node/print_brightness true
+    """
+    from catkinpy.errors import RosError
+    from catkinpy.ros.convert import parse_yaml
+    from catkinpy.ros.param_names import flatten
+
+    # rosparam: an empty argument is the empty string, not YAML's null.
+    parsed = "" if value == "" else parse_yaml(value, "parameter value")
+    if parsed is None:
+        raise RosError(
+            f"cannot set [{name}] to null",
+            hint="give a value; quote an empty string as ''",
+        )
+    try:
+        values = flatten(parsed, name)
+    except ValueError as error:
+        raise RosError(str(error)) from None
+    graph, client = _client("set")
+    with graph:
+        client.set_many(values)
+
+
+@app.command("dump")
+def param_dump(
+    args: Annotated[
+        list[str] | None,
+        typer.Argument(metavar="[FILE] [NODE]", help="File to write (default: print) and/or node."),
+    ] = None,
+) -> None:
+    """Print (or write to FILE.yaml) the parameters of a node, or of all nodes.
+
+    Example: catkinpy param dump /tutorial_pkg_node params.yaml
+    """
+    from catkinpy.errors import UsageError
+
+    given = list(args or [])
+    if len(given) > 2:
+        raise UsageError("dump takes at most a FILE and a NODE", hint="catkinpy param dump --help")
+    files = [a for a in given if _is_file(a)]
+    spaces = [a for a in given if not _is_file(a)]
+    if len(files) > 1 or len(spaces) > 1:
+        raise UsageError(
+            f"cannot tell the file from the node in {' '.join(given)}",
+            hint="name the file with .yaml, the node with a leading /: "
+            "catkinpy param dump params.yaml /NODE",
+        )
+    graph, client = _client("dump")
+    with graph:
+        tree = client.tree(spaces[0] if spaces else "/")
+    text = yaml_text(tree) + "\n"
+    if not files or files[0] == "-":
+        print(text, end="")
+        return
+    from catkinpy.fsutil import atomic_write
+
+    atomic_write(Path(files[0]), text)
+
+
+@app.command("load")
+def param_load(
+    file: Annotated[Path, typer.Argument(metavar="FILE", help="YAML file (- reads stdin).")],
+    namespace: str = typer.Argument("/", metavar="[NODE]", help="Where the file's names start."),
+) -> None:
+    """Set parameters from a YAML file (keys under NODE, or /NODE/PARAM trees).
+
+    Example: catkinpy param load params.yaml /tutorial_pkg_node
+    """
+    import sys
+
+    from catkinpy.errors import RosError
+    from catkinpy.ros.convert import parse_yaml
+    from catkinpy.ros.param_names import flatten
+
+    if str(file) == "-":
+        text = sys.stdin.read()
+    else:
+        try:
+            text = file.read_text(encoding="utf-8")
+        except OSError as error:
+            raise RosError(
+                f"cannot read {file}: {error.strerror}", hint="give an existing YAML file"
+            ) from None
+    tree = parse_yaml(text, f"YAML in {file}")
+    if tree is None:
+        return
+    if not isinstance(tree, dict) and namespace == "/":
+        raise RosError(f"{file} holds a single value, not a mapping of names", hint="give NODE")
+    try:
+        values = flatten(tree, namespace)
+    except ValueError as error:
+        raise RosError(f"{file}: {error}") from None
+    graph, client = _client("load")
+    with graph:
+        client.set_many(values)
+
+
+@app.command("delete")
+def param_delete(name: str = typer.Argument(..., metavar="NAME", help="/NODE/PARAM")) -> None:
+    """Delete (undeclare) a parameter, where the node allows it.
+
+    Example: catkinpy param delete /my_node/extra
+    """
+    graph, client = _client("delete")
+    with graph:
+        client.delete(name)
+
+
+def register(root: typer.Typer) -> None:
+    root.add_typer(app, name="param")

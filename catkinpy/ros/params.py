@@ -1,0 +1,356 @@
+"""`param list/get/set/dump/load/delete` on live nodes' parameters.
+
+Each node serves rcl_interfaces' parameter services (`<node>/list_parameters`,
+`get_parameters`, `set_parameters`, `describe_parameters`); a round trip is
+1-2 ms. Requests to several nodes go out together and are awaited together,
+so `param list` over the whole graph costs about one round trip.
+Name mapping (ROS 1 tree <-> per-node dotted names) is in param_names.py.
+"""
+
+from __future__ import annotations
+
+import difflib
+from collections.abc import Iterable, Mapping
+from typing import Any
+
+from catkinpy.errors import RosError
+from catkinpy.ros.graph import Graph, Snapshot
+from catkinpy.ros.param_names import (
+    ParamTarget,
+    global_param,
+    matches_prefix,
+    nest,
+    nodes_under,
+    normalize,
+    ros1_name,
+    split_name,
+)
+
+CALL_TIMEOUT = 3.0
+NODE_WAIT = 2.5
+
+# ParameterType numbers -> (what to call the type, an example value).
+TYPE_NAMES = {
+    1: ("bool", "true"),
+    2: ("integer", "30"),
+    3: ("double", "1.5"),
+    4: ("string", "hello"),
+    5: ("byte array", "[1, 2]"),
+    6: ("bool array", "[true, false]"),
+    7: ("integer array", "[1, 2]"),
+    8: ("double array", "[1.0, 2.5]"),
+    9: ("string array", "[a, b]"),
+}
+
+
+def _type_name(code: int) -> str:
+    return TYPE_NAMES.get(code, ("unset", ""))[0]
+
+
+def _close(word: str, candidates: Iterable[str]) -> str | None:
+    close = difflib.get_close_matches(word, sorted(set(candidates)), n=3, cutoff=0.5)
+    return f"did you mean {', '.join(close)}?" if close else None
+
+
+def param_server_node() -> str | None:
+    """The fully qualified name of the node that holds a launch's global
+    parameters (catkinpy.ros.param_server), if that module says."""
+    try:
+        from catkinpy.ros import param_server
+    except ImportError:
+        return None
+    name = getattr(param_server, "NODE_NAME", None) or getattr(param_server, "FQN", None)
+    return normalize(name) if isinstance(name, str) else None
+
+
+def to_python(value_msg: Any) -> Any:
+    """A ParameterValue as plain YAML-able Python (arrays as lists)."""
+    from rclpy.parameter import parameter_value_to_python
+
+    value = parameter_value_to_python(value_msg)
+    if isinstance(value, bytes | bytearray):
+        return list(value)
+    if not isinstance(value, str | bool | int | float) and value is not None:
+        return [v for v in value]
+    return value
+
+
+def _value_code(value: Any) -> int:
+    """The ParameterType a Python value would be sent as; 0 when none fits."""
+    from rclpy.parameter import Parameter
+
+    try:
+        return int(Parameter.Type.from_parameter_value(value).value)  # type: ignore[no-untyped-call]
+    except TypeError:
+        return 0
+
+
+class ParamClient:
+    """Parameter services of the graph's nodes, for one command."""
+
+    def __init__(self, graph: Graph) -> None:
+        self.graph = graph
+        self._clients: dict[str, Any] = {}
+        self._take(graph.settle())
+
+    def _take(self, snapshot: Snapshot) -> None:
+        self.services = snapshot.services
+        self.server = param_server_node()
+        if self.server is not None and f"{self.server}/get_parameters" not in self.services:
+            self.server = None
+        self.nodes = [n for n in snapshot.nodes if n != self.server]
+
+    def _wait_for_owner(self, name: str) -> ParamTarget | None:
+        """The owner of `name`, waiting up to NODE_WAIT for it to be
+        discovered: a CLI that just joined may not see every node yet."""
+
+        def found() -> bool:
+            self._take(self.graph.snapshot())
+            return split_name(name, self.nodes) is not None
+
+        if split_name(name, self.nodes) is None:
+            self.graph.wait_until(found, NODE_WAIT)
+        return split_name(name, self.nodes)
+
+    # ------------------------------------------------------------ services
+
+    def _calls(self, requests: list[tuple[str, str, Any]]) -> list[Any]:
+        """Responses to (node, service suffix, request) triples, sent at once."""
+        from rcl_interfaces import srv
+
+        kinds = {
+            "list_parameters": srv.ListParameters,
+            "get_parameters": srv.GetParameters,
+            "set_parameters": srv.SetParameters,
+            "describe_parameters": srv.DescribeParameters,
+        }
+        clients = []
+        for node, suffix, _request in requests:
+            service = f"{node.rstrip('/')}/{suffix}"
+            if service not in self._clients:
+                self._clients[service] = self.graph.node.create_client(kinds[suffix], service)
+            clients.append((service, self._clients[service]))
+        if not self.graph.wait_until(
+            lambda: all(c.service_is_ready() for _s, c in clients), CALL_TIMEOUT
+        ):
+            late = [s for s, c in clients if not c.service_is_ready()]
+            raise RosError(
+                f"no answer from {', '.join(late)} within {CALL_TIMEOUT:.0f} s",
+                hint="the node may have stopped: catkinpy node list",
+            )
+        futures = [c.call_async(r) for (_s, c), (_n, _x, r) in zip(clients, requests, strict=True)]
+        if not self.graph.wait_until(lambda: all(f.done() for f in futures), CALL_TIMEOUT):
+            raise RosError(
+                f"a parameter request timed out after {CALL_TIMEOUT:.0f} s",
+                hint="the node may be busy or stuck",
+            )
+        return [f.result() for f in futures]
+
+    def serves_params(self, node: str) -> bool:
+        return f"{node.rstrip('/')}/list_parameters" in self.services
+
+    # ------------------------------------------------------------ reading
+
+    def names_of(self, nodes: list[str]) -> dict[str, list[str]]:
+        """Every node's parameter names (dotted), sorted."""
+        from rcl_interfaces.srv import ListParameters
+
+        asked = [n for n in nodes if self.serves_params(n)]
+        replies = self._calls([(n, "list_parameters", ListParameters.Request()) for n in asked])
+        return {n: sorted(r.result.names) for n, r in zip(asked, replies, strict=True)}
+
+    def values_of(self, wanted: Mapping[str, list[str]]) -> dict[str, dict[str, Any]]:
+        """{node: {param: value}} for the given names of each node."""
+        from rcl_interfaces.srv import GetParameters
+
+        asked = [(n, names) for n, names in wanted.items() if names]
+        replies = self._calls(
+            [(n, "get_parameters", GetParameters.Request(names=names)) for n, names in asked]
+        )
+        return {
+            n: {p: to_python(v) for p, v in zip(names, r.values, strict=True)}
+            for (n, names), r in zip(asked, replies, strict=True)
+        }
+
+    def all_names(self) -> list[str]:
+        """Every parameter as a ROS 1 name (`/node/param`, globals `/foo`), sorted."""
+        owners = self.nodes + ([self.server] if self.server else [])
+        names: list[str] = []
+        for node, params in self.names_of(owners).items():
+            base = "/" if node == self.server else node
+            names += [ros1_name(base, p) for p in params]
+        return sorted(names)
+
+    def resolve(self, name: str) -> ParamTarget:
+        """The node holding ROS 1 name `name` (globals: the parameter server)."""
+        full = normalize(name)
+        target = split_name(full, self.nodes)
+        if target is not None:
+            return target
+        if self.server is not None:
+            held = self.names_of([self.server]).get(self.server, [])
+            if any(matches_prefix(p, global_param(full)) for p in held):
+                return ParamTarget(self.server, global_param(full))
+        target = self._wait_for_owner(full)
+        if target is not None:
+            return target
+        if self.server is not None:
+            return ParamTarget(self.server, global_param(full))
+        first = "/" + full.strip("/").split("/")[0]
+        hint = _close(first, self.nodes) if full.count("/") > 1 else None
+        hint = hint or _close(full, self.nodes)
+        raise RosError(
+            f"no running node holds parameter [{full}]"
+            + ("" if full.count("/") < 2 else f" (no node [{first}])"),
+            hint=hint
+            or "list the nodes: catkinpy node list (global parameters need a running launch)",
+        )
+
+    def get(self, name: str) -> Any:
+        """The value of `name`, or the nested tree of a node or namespace."""
+        full = normalize(name)
+        if full == "/" or (split_name(full, self.nodes) is None and nodes_under(full, self.nodes)):
+            return self.tree(full)
+        target = self.resolve(full)
+        names = self.names_of([target.node]).get(target.node)
+        if names is None:
+            raise RosError(f"node [{target.node}] serves no parameters")
+        inside = [p for p in names if matches_prefix(p, target.param)]
+        if not inside:
+            raise self._unknown(target, names)
+        flat = self.values_of({target.node: inside})[target.node]
+        return nest(flat, target.param)
+
+    def tree(self, namespace: str = "/") -> dict[str, Any]:
+        """All parameters under `namespace` as rosparam dumps them: nested by
+        name, keys without the leading `/`."""
+        full = normalize(namespace)
+        target = split_name(full, self.nodes)
+        if target is not None:
+            result = self.get(full)
+            return result if isinstance(result, dict) else {target.param: result}
+        nodes = nodes_under(full, self.nodes)
+        owners = nodes + ([self.server] if self.server and full == "/" else [])
+        names = self.names_of(owners)
+        values = self.values_of(names)
+        flat: dict[str, Any] = {}
+        for node, params in values.items():
+            base = "/" if node == self.server else node
+            for param, value in params.items():
+                flat[ros1_name(base, param)[1:].replace("/", ".")] = value
+        if not owners and full != "/":
+            raise RosError(f"no node or parameter under [{full}]", hint=_close(full, self.nodes))
+        prefix = full.strip("/").replace("/", ".")
+        return dict(nest(flat, prefix)) if prefix else dict(nest(flat))
+
+    def _unknown(self, target: ParamTarget, names: list[str]) -> RosError:
+        wanted = target.ros1_name
+        known = [ros1_name(target.node, p) for p in names]
+        return RosError(
+            f"parameter [{wanted}] is not set",
+            hint=_close(wanted, known) or f"list them: catkinpy param list {target.node}",
+        )
+
+    # ------------------------------------------------------------ writing
+
+    def set_many(self, values: Mapping[str, Any]) -> list[str]:
+        """Set each ROS 1 name to its value; returns the names set."""
+        by_node: dict[str, dict[str, Any]] = {}
+        for name, value in values.items():
+            target = self.resolve(name)
+            if not target.param:
+                raise RosError(
+                    f"[{normalize(name)}] is a node, not a parameter",
+                    hint=f"set one of its parameters: catkinpy param set {target.node}/NAME VALUE",
+                )
+            by_node.setdefault(target.node, {})[target.param] = value
+        for node, params in by_node.items():
+            self._set_on(node, params)
+        return [normalize(n) for n in values]
+
+    def _descriptors(self, node: str, names: list[str]) -> dict[str, Any]:
+        from rcl_interfaces.srv import DescribeParameters
+
+        (reply,) = self._calls(
+            [(node, "describe_parameters", DescribeParameters.Request(names=names))]
+        )
+        return {d.name: d for d in reply.descriptors}
+
+    def _set_on(self, node: str, params: dict[str, Any]) -> None:
+        from rcl_interfaces.srv import SetParameters
+        from rclpy.parameter import Parameter
+
+        declared = self.names_of([node]).get(node, [])
+        known = [p for p in params if p in declared]
+        descriptors = self._descriptors(node, known) if known else {}
+        messages = []
+        for param, raw in params.items():
+            value, code = self._typed(node, param, raw, descriptors.get(param))
+            typed = Parameter(param, Parameter.Type(code), value)  # type: ignore[no-untyped-call]
+            messages.append(typed.to_parameter_msg())  # type: ignore[no-untyped-call]
+        (reply,) = self._calls(
+            [(node, "set_parameters", SetParameters.Request(parameters=messages))]
+        )
+        for param, result in zip(params, reply.results, strict=True):
+            if result.successful:
+                continue
+            target = ParamTarget(node, param)
+            if "not declared" in result.reason or "undeclared" in result.reason:
+                error = self._unknown(target, declared)
+                raise RosError(
+                    f"node [{node}] has no parameter [{param}] (it accepts only the ones "
+                    "it declares)",
+                    hint=error.hint,
+                )
+            raise RosError(f"cannot set [{target.ros1_name}]: {result.reason}")
+
+    def _typed(self, node: str, param: str, value: Any, descriptor: Any) -> tuple[Any, int]:
+        """`value` made to fit the declared type where that loses nothing
+        (30 for a double is 30.0); RosError naming the wanted type otherwise."""
+        got = _value_code(value)
+        name = ros1_name(node, param)
+        if got == 0 and not (isinstance(value, list) and not value):
+            raise RosError(
+                f"cannot set [{name}] to {value!r}: a parameter holds a bool, integer, "
+                "double, string or a list of one of them",
+                hint="give a YAML scalar or a list of one type, e.g. [1, 2, 3]",
+            )
+        wanted = 0 if descriptor is None else int(descriptor.type)
+        if got and (descriptor is None or descriptor.dynamic_typing or wanted in (0, got)):
+            return value, got
+        if wanted == 3 and got == 2:
+            return float(value), wanted
+        if wanted == 8 and got == 7:
+            return [float(v) for v in value], wanted
+        if isinstance(value, list) and not value:
+            # An empty list has no element type: take the declared one (strings otherwise).
+            return (b"" if wanted == 5 else []), (wanted if wanted in (5, 6, 7, 8, 9) else 9)
+        label, example = TYPE_NAMES.get(wanted, ("?", ""))
+        got_label = _type_name(got) if got else "an empty list"
+        raise RosError(
+            f"parameter [{name}] is a {label}; {value!r} is a {got_label}",
+            hint=f"give a {label}, e.g. catkinpy param set {name} {example}",
+        )
+
+    def delete(self, name: str) -> None:
+        """Undeclare a parameter (nodes refuse for statically typed ones)."""
+        from rcl_interfaces.msg import Parameter as ParameterMsg
+        from rcl_interfaces.srv import SetParameters
+
+        target = self.resolve(name)
+        names = self.names_of([target.node]).get(target.node, [])
+        if target.param not in names:
+            raise self._unknown(target, names)
+        unset = ParameterMsg(name=target.param)  # value type 0: PARAMETER_NOT_SET
+        (reply,) = self._calls(
+            [(target.node, "set_parameters", SetParameters.Request(parameters=[unset]))]
+        )
+        result = reply.results[0]
+        if not result.successful:
+            hint = None
+            if "Static" in result.reason or "static" in result.reason:
+                hint = "the node declared it with a fixed type; it can only be changed, not deleted"
+            raise RosError(
+                f"node [{target.node}] refused to delete [{target.param}]: {result.reason}",
+                hint=hint,
+            )
