@@ -49,7 +49,7 @@ def service_info(service: str = typer.Argument(..., metavar="SERVICE")) -> None:
 
     with open_graph("service_info") as graph:
         name, ros2_type = graph.find_service(service)
-        serving = graph.service_nodes(name, graph.settle(minimum=0.0, quiet=0.1))
+        serving = graph.service_nodes(name, graph.snapshot())
     request = service_class(ros2_type).Request
     print(f"Node: {', '.join(serving) or 'unknown'}")
     print(f"Type: {ros1_name(ros2_type)}")

@@ -68,7 +68,6 @@ def topic_info(topic: str = typer.Argument(..., metavar="TOPIC")) -> None:
 
     with open_graph("topic_info") as graph:
         name, ros2_type = graph.find_topic(topic)
-        graph.settle(minimum=0.0, quiet=0.1, deadline=graph._age() + 0.4)
         pubs, subs = graph.topic_endpoints(name)
     text = f"Type: {ros1_name(ros2_type)}\n\n"
     for title, nodes in (("Publishers", pubs), ("Subscribers", subs)):

@@ -251,7 +251,11 @@ def message_type_name(msg_class: Any) -> str:
     """`std_msgs/UInt8` for the class std_msgs.msg.UInt8 (services' request
     and response classes give `std_srvs/Trigger_Request`)."""
     package = msg_class.__module__.split(".")[0]
-    return f"{package}/{msg_class.__name__}"
+    name: str = msg_class.__name__
+    for part in ("Request", "Response"):
+        if name.endswith("_" + part):
+            return f"{package}/{name[: -len(part) - 1]} {part.lower()}"
+    return f"{package}/{name}"
 
 
 # ---------------------------------------------------------------- text output

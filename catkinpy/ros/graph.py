@@ -288,28 +288,38 @@ class Graph:
 
     # ------------------------------------------------------------ lookups
 
-    def find_node(self, name: str, timeout: float = 2.0) -> str:
-        """The fully qualified name of a running node, waiting up to `timeout`
-        for it to be discovered; RosError with close matches otherwise."""
+    def _wait_for_name(self, present: Callable[[Snapshot], bool], timeout: float) -> bool:
+        """Whether `present` holds once the graph settled; off localhost-only
+        discovery (where remote participants cannot be counted) keep looking
+        until `timeout` seconds after joining."""
+        if present(self.settle()):
+            return True
+        if _localhost_only() and self._names_complete():
+            return False
+        left = timeout - self._age()
+        return self.wait_until(lambda: present(self.snapshot()), max(0.0, left))
+
+    def find_node(self, name: str, timeout: float = 3.0) -> str:
+        """The fully qualified name of a running node; RosError with close
+        matches when there is none."""
         fqn = resolve_name(name)
-        if self.wait_until(lambda: fqn in self.snapshot().nodes, timeout):
-            self.settle(minimum=0.0, quiet=0.1, deadline=self._age() + 0.5)
+        if self._wait_for_name(lambda snap: fqn in snap.nodes, timeout):
             return fqn
         raise not_found("node", fqn, self.snapshot().nodes, "list the nodes: catkinpy node list")
 
-    def find_topic(self, name: str, timeout: float = 2.0) -> tuple[str, str]:
+    def find_topic(self, name: str, timeout: float = 3.0) -> tuple[str, str]:
         """(topic, ROS 2 type name) of a topic known to the graph."""
         topic = resolve_name(name)
-        if self.wait_until(lambda: topic in self.snapshot().topics, timeout):
+        if self._wait_for_name(lambda snap: topic in snap.topics, timeout):
             return topic, self.snapshot().topics[topic][0]
         raise not_found(
             "topic", topic, self.snapshot().topics, "list the topics: catkinpy topic list"
         )
 
-    def find_service(self, name: str, timeout: float = 2.0) -> tuple[str, str]:
+    def find_service(self, name: str, timeout: float = 3.0) -> tuple[str, str]:
         """(service, ROS 2 type name) of a service known to the graph."""
         service = resolve_name(name)
-        if self.wait_until(lambda: service in self.snapshot().services, timeout):
+        if self._wait_for_name(lambda snap: service in snap.services, timeout):
             return service, self.snapshot().services[service][0]
         raise not_found(
             "service", service, self.snapshot().services, "list the services: catkinpy service list"
@@ -333,12 +343,14 @@ class Graph:
             left = None if timeout is None else max(0.0, timeout - self._age())
             if not self.wait_until(published, left):
                 known = self.snapshot().topics
-                error = not_found("topic", topic, known, "start the node that publishes it")
+                waited = f"within {timeout:.1f} s" if timeout is not None else ""
                 if topic in known:
-                    error = RosError(
-                        f"no publisher on [{topic}] within {timeout:.1f} s",
+                    raise RosError(
+                        f"no publisher on [{topic}] {waited}",
                         hint="start the node that publishes it, or give --timeout more seconds",
                     )
+                error = not_found("topic", topic, known, "start the node that publishes it")
+                error.message += f": nothing published it {waited}"
                 raise error
         infos = self.node.get_publishers_info_by_topic(topic)
         return topic, str(infos[0].topic_type)

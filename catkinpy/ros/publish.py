@@ -37,6 +37,7 @@ def publish_once(graph: Graph, topic: str, msg: Any, *, linger: float = ONCE_DEL
     and wait for them to acknowledge it. Returns how many subscribers matched."""
     from rclpy.duration import Duration
 
+    graph.settle()
     publisher = _publisher(graph, topic, msg, latched=True)
     name = resolve_name(topic)
 
@@ -44,7 +45,6 @@ def publish_once(graph: Graph, topic: str, msg: Any, *, linger: float = ONCE_DEL
         return sum(1 for i in graph.node.get_subscriptions_info_by_topic(name)
                    if i.node_name != graph.node.get_name())
 
-    graph.settle(minimum=0.2, quiet=0.15, deadline=graph._age() + linger / 3)
     graph.wait_until(lambda: publisher.get_subscription_count() >= max(1, expected()), linger / 3)
     publisher.publish(msg)
     publisher.wait_for_all_acked(Duration(seconds=linger / 3))

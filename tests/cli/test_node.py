@@ -1,0 +1,82 @@
+"""`catkinpy node list / info / ping` against real node processes."""
+
+from __future__ import annotations
+
+import re
+
+import pytest
+
+from tests.support.graph import GraphProbe
+from tests.support.inspect_graph import (
+    catkinpy,
+    start_server,
+    start_talker,
+    wait_in_graph,
+)
+from tests.support.procs import ProcessGroup
+
+pytestmark = [pytest.mark.ros, pytest.mark.timeout(120)]
+
+
+@pytest.fixture
+def two_nodes(procs: ProcessGroup, graph: GraphProbe) -> None:
+    start_talker(procs)
+    start_server(procs)
+    wait_in_graph(graph, "/talker", "/server")
+
+
+def test_node_list_names_every_running_node(
+    two_nodes: None, ros_env: dict[str, str], graph: GraphProbe
+) -> None:
+    probe = graph.node_names()  # the test's own probe node is part of the graph too
+    for _ in range(5):  # every try must be complete: no retry to hide a partial answer
+        result = catkinpy(ros_env, "node", "list")
+        assert result.code == 0, result.err
+        assert result.out.splitlines() == sorted(probe)
+        assert result.err == ""
+
+
+def test_node_info_prints_rosnode_sections(two_nodes: None, ros_env: dict[str, str]) -> None:
+    result = catkinpy(ros_env, "node", "info", "talker")
+    assert result.code == 0, result.err
+    assert result.out.startswith("-" * 80 + "\nNode [/talker]\nPublications: \n")
+    assert " * /counter [std_msgs/UInt8]\n" in result.out
+    assert " * /rosout [rcl_interfaces/Log]\n" in result.out
+    assert "\nSubscriptions: \n * /listen [std_msgs/UInt8]\n" in result.out
+    assert "\nServices: \n" in result.out
+    assert " * /talker/get_parameters\n" in result.out
+
+    server = catkinpy(ros_env, "node", "info", "/server")
+    assert "\nSubscriptions: None\n" in server.out
+    assert " * /server/saved_images\n" in server.out
+
+
+def test_node_info_unknown_node_lists_close_matches(
+    two_nodes: None, ros_env: dict[str, str]
+) -> None:
+    result = catkinpy(ros_env, "node", "info", "/talkr")
+    assert result.code == 1
+    assert result.out == ""
+    assert result.err.splitlines() == [
+        "catkinpy node info: error: unknown node [/talkr]",
+        "hint: did you mean /talker?",
+    ]
+
+
+def test_node_ping_reports_round_trips(two_nodes: None, ros_env: dict[str, str]) -> None:
+    result = catkinpy(ros_env, "node", "ping", "-c", "2", "server")
+    assert result.code == 0, result.err
+    lines = result.out.splitlines()
+    assert lines[:2] == ["rosnode: node is [/server]", "pinging /server with a timeout of 3.0s"]
+    assert len(lines) == 5
+    for line in lines[2:4]:
+        match = re.fullmatch(r"reply from /server\ttime=(\d+\.\d{6})ms", line)
+        assert match and 0 < float(match.group(1)) < 1000
+    assert re.fullmatch(r"ping average: \d+\.\d{6}ms", lines[4])
+
+
+def test_node_ping_unknown_node(ros_env: dict[str, str]) -> None:
+    result = catkinpy(ros_env, "node", "ping", "-c", "1", "/nobody")
+    assert result.code == 1
+    assert "catkinpy node ping: error: unknown node [/nobody]" in result.err
+    assert "Traceback" not in result.err
