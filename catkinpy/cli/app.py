@@ -60,13 +60,39 @@ COMMAND_MODULES: list[str] = [
 ]
 
 
+_registered = False
+
+
 def _register_all() -> None:
+    global _registered
+    if _registered:  # run() may be called many times in one process (tests)
+        return
+    _registered = True
     from catkinpy.cli import fast_params  # keeps pydantic out of argument parsing
 
     fast_params.install()
     for name in COMMAND_MODULES:
         module = importlib.import_module(f"catkinpy.cli.{name}")
         module.register(app)
+
+
+def _build_command(argv: Sequence[str]) -> typer.core.TyperGroup:
+    """The click group for `argv`. typer builds every command's parameters
+    up front (~1 ms a command); when `argv` names a command, only that one is
+    built, so `catkinpy make` does not pay for `topic`, `param`, ... Help
+    and unknown commands get the whole group."""
+    word = next((token for token in argv if not token.startswith("-")), None)
+    saved = app.registered_commands, app.registered_groups
+    commands = [info for info in saved[0] if info.name == word]
+    groups = [info for info in saved[1] if info.name == word]
+    if commands or groups:
+        app.registered_commands, app.registered_groups = commands, groups
+    try:
+        command = typer.main.get_command(app)
+    finally:
+        app.registered_commands, app.registered_groups = saved
+    assert isinstance(command, typer.core.TyperGroup)
+    return command
 
 
 def _command_path(group: typer.core.TyperGroup, argv: Sequence[str]) -> str:
@@ -96,8 +122,7 @@ def report_error(command: str, error: CatkinpyError) -> None:
 def run(argv: Sequence[str]) -> int:
     """Run the CLI on `argv`; return the exit code."""
     _register_all()
-    command = typer.main.get_command(app)
-    assert isinstance(command, typer.core.TyperGroup)
+    command = _build_command(argv)
     try:
         result = command.main(args=list(argv), prog_name="catkinpy", standalone_mode=False)
     except CatkinpyError as error:
