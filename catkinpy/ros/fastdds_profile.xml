@@ -10,14 +10,15 @@
   512 KB, so a 640x480 rgb8 frame (900 KB) goes through shared memory
   instead of falling back to fragmented UDP (median latency measured ~15 ms → ~5 ms).
 
-  Discovery: a fresh process (a node, or `catkinpy node list`) usually
-  finds the others within ~0.1 s, but about 1 try in 5 its first exchange
-  is lost and it waits for the next periodic announcement: every 3 s by
-  default (the ~2.5 s slow cases). Announcing every 0.5 s bounds that wait
-  (measured: slow cases > 1 s 3-5/20 -> 0/20, max 2.6 s -> 0.5 s); the
-  extra traffic is one small packet per participant and peer every 0.5 s.
-  The 10 s lease (default 20 s) makes a killed node leave the graph sooner.
-  More, faster initial announcements help the first exchange on a busy host.
+  Discovery: a fresh process (a node, or `catkinpy node list`) finds the
+  others within ~10 ms, or, in 1 try in 5 to 1 in 2 on a busy host, only
+  when an existing participant next announces itself: every 3 s by default
+  (the ~2.5 s slow cases). Announcing every 0.5 s bounds that wait (20
+  tries: slow cases > 1 s 3-6 -> 0, max 2.6-2.9 s -> ~0.5 s), for one small
+  packet per participant and peer every 0.5 s. Changing the initial
+  announcements (count, period) made no measurable difference, so they keep
+  their defaults. The 10 s lease (default 20 s) makes a killed node leave the
+  graph sooner; it must stay well above the announcement period.
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
@@ -42,18 +43,12 @@
         <useBuiltinTransports>false</useBuiltinTransports>
         <builtin>
           <discovery_config>
-            <initialAnnouncements>
-              <count>10</count>
-              <period>
-                <sec>0</sec>
-                <nanosec>50000000</nanosec>
-              </period>
-            </initialAnnouncements>
             <leaseDuration>
               <sec>10</sec>
             </leaseDuration>
             <leaseAnnouncement>
-              <sec>0</sec><nanosec>500000000</nanosec>
+              <sec>0</sec>
+              <nanosec>500000000</nanosec>
             </leaseAnnouncement>
           </discovery_config>
         </builtin>
