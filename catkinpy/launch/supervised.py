@@ -21,9 +21,6 @@ from catkinpy.launch.spawn import ProcessSpec, start_process
 PERIOD = 0.05  # seconds between checks of the processes (roslaunch: 0.1)
 KILL_WAIT = 1.0  # how long to wait for SIGKILLed processes to be reaped
 STOP_SIGNALS = (signal.SIGINT, signal.SIGTERM, signal.SIGHUP)
-# Exit statuses that count as a clean stop after our SIGINT/SIGTERM:
-# exit 0, killed by the signal, or the shell convention 128 + signal.
-CLEAN_STOP = {0, -signal.SIGINT, -signal.SIGTERM, 128 + signal.SIGINT, 128 + signal.SIGTERM}
 
 
 class ConsoleLike(Protocol):
@@ -297,13 +294,12 @@ class Supervisor:
                     )
                 self._signal(proc, sig)
             self._wait_stage(remaining, timeout)
+        # Whatever status a process ends with once asked to stop counts as
+        # stopped (a Python node interrupted while still importing exits 1
+        # with a KeyboardInterrupt); only needing SIGKILL is an error.
         for proc in targets:
-            if proc.popen is None or proc.popen.poll() is None:
-                continue
-            pid = proc.popen.pid
-            code = self._reap(proc)
-            if code not in CLEAN_STOP and code != -signal.SIGKILL:
-                self.errors.append(f"process[{proc.spec.name}, pid {pid}]: exit code {code}")
+            if proc.popen is not None and proc.popen.poll() is not None:
+                self._reap(proc)
         if self.errors:
             self.failed = True
             self.err("Shutdown errors:\n" + "\n".join(f" * {e}" for e in self.errors))

@@ -8,9 +8,10 @@ console lines are roslaunch's (pmon.py, nodeprocess.py, launch.py). The
 supervised loop itself is `Supervisor` (supervised.py), which also runs
 plain ProcessSpecs (unit tests, other runners).
 
-Exit status: 0 when every node ended cleanly (exit 0 by itself, or stopped
-by our SIGINT/SIGTERM); 1 when a node could not be started, a required node
-died, a node died with another status, or a node needed SIGKILL.
+Exit status: 0 when every node ended cleanly: exit 0 by itself, or ended
+(with any status) once our SIGINT/SIGTERM asked it to; 1 when a node could
+not be started, a required node died, a node died by itself with another
+status (unless it respawns), or a node needed SIGKILL.
 """
 
 from __future__ import annotations
