@@ -113,11 +113,15 @@ def _ensure_initialised(src: Path) -> bool:
     return init_workspace(src).created
 
 
-def _templates() -> list[Path]:
+def _generator_files() -> list[Path]:
+    """The files the devel space is generated from: its templates and the
+    list of shell functions (an edit to any of them rewrites devel/)."""
+    from catkinpy import shell_functions
     from catkinpy.resources import templates_dir
 
     folder = templates_dir()
-    return [folder / name for name in (*SETUP_TEMPLATES.values(), RELAY_TEMPLATE)]
+    templates = [folder / name for name in (*SETUP_TEMPLATES.values(), RELAY_TEMPLATE)]
+    return [*templates, Path(shell_functions.__file__)]
 
 
 def make_workspace(
@@ -150,7 +154,7 @@ def _make_locked(
     environment = environment_fingerprint(
         workspace.root,
         (settings.python, settings.catkinpy, settings.bin_dir),
-        _templates(),
+        _generator_files(),
         folders,
     )
     fingerprints = {str(folder): package_fingerprint(folder) for folder in folders}
