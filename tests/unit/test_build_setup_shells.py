@@ -15,7 +15,14 @@ from catkinpy.workspace import devel_space
 from catkinpy.workspace.devel_space import DevelSettings
 from catkinpy.workspace.model import Workspace
 
-SHELLS = ["sh", "bash", "zsh"]
+# (shell, file it sources): the tutorial sources setup.sh from bash, too.
+SHELLS = [
+    ("sh", "setup.sh"),
+    ("bash", "setup.sh"),
+    ("bash", "setup.bash"),
+    ("zsh", "setup.sh"),
+    ("zsh", "setup.zsh"),
+]
 
 
 def _shell(name: str) -> str:
@@ -55,13 +62,9 @@ def _run(shell: str, script: str, cwd: Path, env_path: str = "/usr/bin:/bin") ->
     return done.stdout
 
 
-def _setup_file(shell: str) -> str:
-    return {"sh": "setup.sh", "bash": "setup.bash", "zsh": "setup.zsh"}[shell]
-
-
-@pytest.mark.parametrize("shell", SHELLS)
-def test_sourcing_twice_does_not_grow_paths(shell: str, ws: Path) -> None:
-    setup = ws / "devel" / _setup_file(shell)
+@pytest.mark.parametrize(("shell", "setup_name"), SHELLS)
+def test_sourcing_twice_does_not_grow_paths(shell: str, setup_name: str, ws: Path) -> None:
+    setup = ws / "devel" / setup_name
     script = f'. "{setup}"; a=$PATH; b=$ROS_PACKAGE_PATH; . "{setup}"; ' + (
         'echo "$PATH"; echo "$ROS_PACKAGE_PATH"; echo "$CATKINPY_DEVEL"; '
         '[ "$a" = "$PATH" ] && [ "$b" = "$ROS_PACKAGE_PATH" ] && echo same'
@@ -71,9 +74,9 @@ def test_sourcing_twice_does_not_grow_paths(shell: str, ws: Path) -> None:
     assert lines == [f"{bin_dir}:/usr/bin:/bin", f"{ws}/src:/other/src", f"{ws}/devel", "same"]
 
 
-@pytest.mark.parametrize("shell", SHELLS)
-def test_sourcing_moves_entries_to_front(shell: str, ws: Path) -> None:
-    setup = ws / "devel" / _setup_file(shell)
+@pytest.mark.parametrize(("shell", "setup_name"), SHELLS)
+def test_sourcing_moves_entries_to_front(shell: str, setup_name: str, ws: Path) -> None:
+    setup = ws / "devel" / setup_name
     bin_dir = str(ws.parent / "venv bin")
     script = (
         f'ROS_PACKAGE_PATH="/a:{ws}/src:/b"; . "{setup}"; '
@@ -83,9 +86,9 @@ def test_sourcing_moves_entries_to_front(shell: str, ws: Path) -> None:
     assert lines == [f"{ws}/src:/a:/b", f"{bin_dir}:/usr/bin:/bin"]
 
 
-@pytest.mark.parametrize("shell", SHELLS)
-def test_functions_call_catkinpy(shell: str, ws: Path) -> None:
-    setup = ws / "devel" / _setup_file(shell)
+@pytest.mark.parametrize(("shell", "setup_name"), SHELLS)
+def test_functions_call_catkinpy(shell: str, setup_name: str, ws: Path) -> None:
+    setup = ws / "devel" / setup_name
     script = (
         f'. "{setup}"; catkin_make -j2; rosrun tutorial_pkg tutorial_pkg_node "a b" _p:=1; '
         "rosmsg show sensor_msgs/Image; rqt_graph; catkin_init_workspace; "
@@ -104,26 +107,26 @@ def test_functions_call_catkinpy(shell: str, ws: Path) -> None:
     ]
 
 
-@pytest.mark.parametrize("shell", SHELLS)
-def test_every_function_is_defined(shell: str, ws: Path) -> None:
-    setup = ws / "devel" / _setup_file(shell)
+@pytest.mark.parametrize(("shell", "setup_name"), SHELLS)
+def test_every_function_is_defined(shell: str, setup_name: str, ws: Path) -> None:
+    setup = ws / "devel" / setup_name
     checks = "; ".join(
         f"command -v {name} >/dev/null || echo missing {name}" for name in function_names()
     )
     assert _run(shell, f'. "{setup}"; {checks}; echo done', ws.parent) == "done\n"
 
 
-@pytest.mark.parametrize("shell", SHELLS)
-def test_roscd_changes_folder(shell: str, ws: Path) -> None:
-    setup = ws / "devel" / _setup_file(shell)
+@pytest.mark.parametrize(("shell", "setup_name"), SHELLS)
+def test_roscd_changes_folder(shell: str, setup_name: str, ws: Path) -> None:
+    setup = ws / "devel" / setup_name
     script = f'. "{setup}"; roscd tutorial_pkg/launch && pwd; roscd && pwd'
     found = ws.parent / "found" / "tutorial_pkg" / "launch"
     assert _run(shell, script, ws.parent).splitlines() == [str(found), str(ws / "devel")]
 
 
-@pytest.mark.parametrize("shell", SHELLS)
-def test_rospack_unknown_subcommand_fails(shell: str, ws: Path) -> None:
-    setup = ws / "devel" / _setup_file(shell)
+@pytest.mark.parametrize(("shell", "setup_name"), SHELLS)
+def test_rospack_unknown_subcommand_fails(shell: str, setup_name: str, ws: Path) -> None:
+    setup = ws / "devel" / setup_name
     done = subprocess.run(
         [_shell(shell), "-c", f'. "{setup}"; rospack depends x'],
         capture_output=True, text=True, env={"PATH": "/usr/bin:/bin"},
