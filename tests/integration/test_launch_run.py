@@ -1,0 +1,202 @@
+"""`catkinpy launch` running the tutorial's launch files with real nodes:
+the tutorial package (final stage, made with create_pkg and make), the
+bundled camera and image_saver. Nodes reach the graph, the launch file's
+parameter and remaps take effect, images are saved under $HOME; Ctrl-C and
+SIGKILL of the launch leave no process behind; required and respawn work;
+global parameters are held by the param server."""
+
+from __future__ import annotations
+
+import os
+import re
+import shutil
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from catkinpy.ros.param_server import NODE_FQN
+from tests.support.graph import GraphProbe
+from tests.support.procs import Proc, ProcessGroup, wait_for
+
+CATKINPY = [sys.executable, "-m", "catkinpy"]
+REPO = Path(__file__).resolve().parent.parent.parent
+STEPS = REPO / "tutorial_steps"
+NODES = ("/camera", "/tutorial_pkg_node", "/image_saver")
+# Startup within 2 s on an idle machine; tests allow for a loaded one.
+GRAPH_TIMEOUT = 20.0
+STOP_LIMIT = 2.0
+
+EXTRA_LAUNCH = """<launch>
+  <param name="/answer" value="42"/>
+  <rosparam>{robot: {name: rosbot, wheels: 4}}</rosparam>
+  <include file="$(find astra_launch)/launch/astra.launch"/>
+  <node pkg="image_view" type="image_saver" name="image_saver" respawn="true"
+        respawn_delay="0.2">
+    <param name="save_all_image" value="false"/>
+    <remap from="/image" to="/camera/rgb/image_raw"/>
+  </node>
+  <node pkg="tutorial_pkg" type="tutorial_pkg_node" name="tutorial_pkg_node" required="true"/>
+</launch>
+"""
+
+
+def launch_argv(*words: str) -> list[str]:
+    return [*CATKINPY, "launch", *words]
+
+
+def catkinpy(env: dict[str, str], cwd: Path, *args: str) -> None:
+    done = subprocess.run(
+        [*CATKINPY, *args], cwd=cwd, env=env, capture_output=True, text=True, timeout=120
+    )
+    assert done.returncode == 0, done.stdout + done.stderr
+
+
+@pytest.fixture
+def workspace(home: Path, ros_env: dict[str, str]) -> Path:
+    """~/ros_workspace as the tutorial builds it, with the step 7 launch files
+    and the final-stage node (the folder image_saver saves into)."""
+    ws = home / "ros_workspace"
+    src = ws / "src"
+    src.mkdir(parents=True)
+    catkinpy(ros_env, src, "init_workspace")
+    catkinpy(ros_env, src, "create_pkg", "tutorial_pkg", "roscpp",
+             "--node", "tutorial_pkg_node", "--stage", "service_server")  # fmt: skip
+    launch = src / "tutorial_pkg" / "launch"
+    for path in [
+        STEPS / "07_service_client/files/launch/tutorial_2.launch",
+        STEPS / "07_service_client/files/launch/image_saver.launch",
+        STEPS / "05_param/files/launch/tutorial_pkg_node.launch",
+    ]:
+        shutil.copy(path, launch / path.name)
+    (launch / "extra.launch").write_text(EXTRA_LAUNCH, encoding="utf-8")
+    catkinpy(ros_env, ws, "make")
+    return ws
+
+
+def pids(proc: Proc) -> dict[str, int]:
+    """Process name → pid of the latest start, from the launch's output."""
+    found = re.findall(r"process\[([^\]]+)\]: started with pid \[(\d+)\]", proc.output())
+    return {name: int(pid) for name, pid in found}
+
+
+def running(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    # A zombie is gone as far as the graph is concerned (its parent reaps it).
+    return Path(f"/proc/{pid}/stat").read_text().split(") ")[-1].split()[0] != "Z"
+
+
+def wait_all_gone(all_pids: list[int], timeout: float) -> float:
+    started = time.monotonic()
+    wait_for(lambda: not any(running(p) for p in all_pids), timeout,
+             what=f"processes {all_pids} to end")  # fmt: skip
+    return time.monotonic() - started
+
+
+def start_launch(procs: ProcessGroup, workspace: Path, *words: str) -> tuple[Proc, float]:
+    started = time.monotonic()
+    return procs.start(launch_argv(*words), cwd=workspace), started
+
+
+@pytest.mark.ros
+@pytest.mark.timeout(120)
+def test_tutorial_2_runs_saves_images_and_stops_on_ctrl_c(
+    workspace: Path, procs: ProcessGroup, graph: GraphProbe
+) -> None:
+    proc, started = start_launch(procs, workspace, "tutorial_pkg", "tutorial_2.launch")
+    for name in NODES:
+        graph.wait_for_node(name, timeout=GRAPH_TIMEOUT)
+    startup = time.monotonic() - started
+    print(f"\nlaunch to 3 nodes in the graph: {startup:.2f} s")
+    output = proc.output()
+    assert output.startswith("... logging to ")
+    assert "\nSUMMARY\n========\n\nPARAMETERS\n" in output
+    assert " * /tutorial_pkg_node/print_brightness: True\n" in output
+    assert "    tutorial_pkg_node (tutorial_pkg/tutorial_pkg_node)\n" in output
+    names = pids(proc)
+    assert set(names) == {"camera-1", "tutorial_pkg_node-2", "image_saver-3"}
+    # print_brightness from the launch file; image_saver's remap and private params.
+    proc.wait_output(r"^Brightness: \d+$", timeout=15)
+    assert "/image_saver/save" in graph.services()
+    wait_for(lambda: list(workspace.glob("image*.jpg")), 20, what="an image saved by image_saver")
+    # output="log": image_saver's output went to the run's log folder.
+    logs = Path(re.search(r"\[image_saver-3\] output in (\S+)\*\.log", output).group(1))  # type: ignore[union-attr]
+    assert logs.parent.parent == workspace.parent / ".ros" / "log"
+    assert Path(f"{logs}-stderr.log").is_file()
+
+    stop_started = time.monotonic()
+    proc.signal(signal.SIGINT)
+    code = proc.wait(timeout=15)
+    stopped = wait_all_gone(list(names.values()), 5) + (time.monotonic() - stop_started)
+    print(f"SIGINT to all processes gone: {stopped:.2f} s")
+    assert code == 0, proc.output()
+    assert stopped < STOP_LIMIT * 2, stopped
+    tail = proc.output()
+    assert "shutting down processing monitor...\n" in tail
+    assert "[camera-1] killing on exit\n" in tail
+    assert tail.rstrip().endswith("done")
+    assert "escalating" not in tail and "Traceback" not in tail
+
+
+@pytest.mark.ros
+@pytest.mark.timeout(90)
+def test_sigkill_of_the_launch_leaves_no_node(
+    workspace: Path, procs: ProcessGroup, graph: GraphProbe
+) -> None:
+    proc, _ = start_launch(procs, workspace, "tutorial_pkg", "tutorial_2.launch")
+    for name in NODES:
+        graph.wait_for_node(name, timeout=GRAPH_TIMEOUT)
+    node_pids = list(pids(proc).values())
+    assert len(node_pids) == 3
+    os.kill(proc.pid, signal.SIGKILL)
+    proc.wait(timeout=5)
+    elapsed = wait_all_gone(node_pids, 5)
+    assert elapsed < STOP_LIMIT, elapsed
+
+
+@pytest.mark.ros
+@pytest.mark.timeout(120)
+def test_respawn_global_params_and_required(
+    workspace: Path, procs: ProcessGroup, graph: GraphProbe
+) -> None:
+    proc, _ = start_launch(procs, workspace, "tutorial_pkg", "extra.launch")
+    for name in (*NODES, NODE_FQN):
+        graph.wait_for_node(name, timeout=GRAPH_TIMEOUT)
+    output = proc.output()
+    assert re.search(r"setting /run_id to [0-9a-f-]{36}\n", output)
+    first = pids(proc)
+
+    # Global parameters, typed as roslaunch types them, on the param server.
+    from rcl_interfaces.srv import GetParameters
+
+    response = graph.call(
+        f"{NODE_FQN}/get_parameters", GetParameters,
+        GetParameters.Request(names=["answer", "robot.name", "robot.wheels"]),
+    )  # fmt: skip
+    answer, robot_name, wheels = response.values
+    assert (answer.type, answer.integer_value) == (2, 42)
+    assert (robot_name.type, robot_name.string_value) == (4, "rosbot")
+    assert (wheels.type, wheels.integer_value) == (2, 4)
+
+    # A respawn node killed by hand comes back with a new pid.
+    os.kill(first["image_saver-2"], signal.SIGKILL)
+    proc.wait_output(r"\[image_saver-2\] restarting process", timeout=10)
+    wait_for(lambda: pids(proc)["image_saver-2"] != first["image_saver-2"], 10,
+             what="image_saver restarted")  # fmt: skip
+    assert running(pids(proc)["image_saver-2"])
+    graph.wait_for_node("/image_saver", timeout=GRAPH_TIMEOUT)
+
+    # The required node killed by hand ends the launch, and everything with it.
+    os.kill(first["tutorial_pkg_node-3"], signal.SIGKILL)
+    code = proc.wait(timeout=15)
+    assert code == 1
+    output = proc.output()
+    assert "REQUIRED process [tutorial_pkg_node-3] has died!\n" in output
+    assert "Initiating shutdown!\n" in output
+    wait_all_gone(list(pids(proc).values()), 5)
