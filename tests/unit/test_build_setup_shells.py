@@ -144,3 +144,11 @@ def test_setup_bash_found_from_another_folder(ws: Path) -> None:
 def test_setup_zsh_found_from_another_folder(ws: Path) -> None:
     out = _run("zsh", f'cd /; source "{ws}/devel/setup.zsh"; echo "$CATKINPY_DEVEL"', ws)
     assert out == f"{ws}/devel\n"
+
+
+@pytest.mark.parametrize(("shell", "setup_name"), SHELLS)
+def test_strict_shell_options(shell: str, setup_name: str, ws: Path) -> None:
+    """Scripts with `set -eu` (and no ROS_PACKAGE_PATH yet) can source it."""
+    setup = ws / "devel" / setup_name
+    script = f'set -eu; unset ROS_PACKAGE_PATH; . "{setup}"; echo "$ROS_PACKAGE_PATH"'
+    assert _run(shell, script, ws.parent) == f"{ws}/src\n"
