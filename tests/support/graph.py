@@ -14,10 +14,10 @@ class GraphProbe:
 
     def __init__(self, domain_id: int) -> None:
         import rclpy
+        from rclpy.context import Context
         from rclpy.executors import SingleThreadedExecutor
 
-        self._rclpy = rclpy
-        self.context = rclpy.Context()
+        self.context = Context()
         rclpy.init(context=self.context, domain_id=domain_id)
         self.node = rclpy.create_node(f"test_probe_{domain_id}", context=self.context)
         self.executor = SingleThreadedExecutor(context=self.context)
@@ -25,8 +25,10 @@ class GraphProbe:
 
     def close(self) -> None:
         self.executor.shutdown()
-        self.node.destroy_node()
-        self._rclpy.try_shutdown(context=self.context)
+        from rclpy.utilities import try_shutdown
+
+        self.node.destroy_node()  # type: ignore[no-untyped-call]
+        try_shutdown(context=self.context)
 
     def spin_for(self, seconds: float) -> None:
         end = time.monotonic() + seconds
@@ -81,6 +83,6 @@ class GraphProbe:
             )
             future = client.call_async(request)
             self.wait_for_condition(future.done, timeout, f"a response from {service}")
-            return future.result()
+            return future.result()  # type: ignore[no-untyped-call]
         finally:
             self.node.destroy_client(client)
