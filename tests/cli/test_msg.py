@@ -1,0 +1,120 @@
+"""`catkinpy msg show / list` and `srv show / list` (rosmsg/rossrv), and the
+verbs' --help staying fast (no rclpy, no yaml imported)."""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+import time
+
+import pytest
+
+from catkinpy.cli.app import run
+
+HEADER = """builtin_interfaces/Time stamp
+  int32 sec
+  uint32 nanosec
+string frame_id
+"""
+
+
+def _run(capsys: pytest.CaptureFixture[str], *args: str) -> tuple[int, str, str]:
+    code = run(list(args))
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+@pytest.mark.parametrize("name", ["std_msgs/Header", "std_msgs/msg/Header"])
+def test_msg_show_both_spellings(capsys: pytest.CaptureFixture[str], name: str) -> None:
+    assert _run(capsys, "msg", "show", name) == (0, HEADER, "")
+
+
+def test_msg_show_nested_arrays_and_constants(capsys: pytest.CaptureFixture[str]) -> None:
+    code, out, _ = _run(capsys, "msg", "show", "sensor_msgs/Range")
+    assert code == 0
+    assert out.startswith("uint8 ULTRASOUND=0\nuint8 INFRARED=1\nstd_msgs/Header header\n"
+                          "  builtin_interfaces/Time stamp\n    int32 sec\n")
+    assert out.endswith("uint8 radiation_type\nfloat32 field_of_view\nfloat32 min_range\n"
+                        "float32 max_range\nfloat32 range\nfloat32 variance\n")
+    _, camera, _ = _run(capsys, "msg", "show", "sensor_msgs/CameraInfo")
+    assert "\nfloat64[] d\nfloat64[9] k\n" in camera
+    assert "\nsensor_msgs/RegionOfInterest roi\n  uint32 x_offset\n" in camera
+    _, path, _ = _run(capsys, "msg", "show", "nav_msgs/Path")
+    assert "\ngeometry_msgs/PoseStamped[] poses\n  std_msgs/Header header\n" in path
+
+
+def test_srv_show(capsys: pytest.CaptureFixture[str]) -> None:
+    assert _run(capsys, "srv", "show", "std_srvs/Trigger") == (
+        0, "---\nbool success\nstring message\n", ""
+    )
+    assert _run(capsys, "srv", "show", "std_srvs/srv/Empty") == (0, "---\n", "")
+    assert _run(capsys, "srv", "show", "std_srvs/SetBool")[1] == (
+        "bool data\n---\nbool success\nstring message\n"
+    )
+
+
+def test_lists_hold_the_tutorial_types(capsys: pytest.CaptureFixture[str]) -> None:
+    _, msgs, _ = _run(capsys, "msg", "list")
+    wanted = {"sensor_msgs/Image", "sensor_msgs/JointState", "sensor_msgs/LaserScan",
+              "sensor_msgs/Range", "nav_msgs/OccupancyGrid", "nav_msgs/Odometry",
+              "nav_msgs/Path", "geometry_msgs/Twist", "std_msgs/UInt8"}
+    assert wanted <= set(msgs.splitlines())
+    _, srvs, _ = _run(capsys, "srv", "list")
+    assert {"std_srvs/Trigger", "std_srvs/Empty", "std_srvs/SetBool"} <= set(srvs.splitlines())
+
+
+@pytest.mark.parametrize(
+    ("args", "expected"),
+    [
+        (["msg", "show", "sensor_msgs/Imag"],
+         "catkinpy msg show: error: unknown msg type 'sensor_msgs/Imag'\n"
+         "hint: did you mean sensor_msgs/Image, "),
+        (["msg", "show", "Image"],
+         "catkinpy msg show: error: 'Image' is not a msg type name\n"
+         "hint: write it as package/Name, e.g. std_msgs/UInt8\n"),
+        (["srv", "show", "std_srvs/Trigge"],
+         "catkinpy srv show: error: unknown srv type 'std_srvs/Trigge'\n"
+         "hint: did you mean std_srvs/Trigger"),
+        (["msg", "show", "std_srvs/Trigger"],
+         "catkinpy msg show: error: unknown msg type 'std_srvs/Trigger'\n"),
+    ],
+)
+def test_bad_type_names(
+    capsys: pytest.CaptureFixture[str], args: list[str], expected: str
+) -> None:
+    code, out, err = _run(capsys, *args)
+    assert (code, out) == (1, "")
+    assert err.startswith(expected), err
+
+
+def _user_env() -> dict[str, str]:
+    """The environment of a user's shell: the wheels' bootstrapper re-executes
+    both processes compared (as it does for the user), not neither."""
+    hidden = ("_ROS_WHEELS_BOOTSTRAP_COMPLETE", "LD_LIBRARY_PATH")
+    return {k: v for k, v in os.environ.items() if k not in hidden}
+
+
+def _best_of(argv: list[str], runs: int = 5) -> float:
+    best = float("inf")
+    for _ in range(runs):
+        started = time.perf_counter()
+        subprocess.run(argv, check=True, capture_output=True, env=_user_env())
+        best = min(best, time.perf_counter() - started)
+    return best
+
+
+def test_verb_help_is_fast_and_imports_no_rclpy() -> None:
+    code = (
+        "import sys\nfrom catkinpy.cli.app import run\n"
+        "for verb in ('node', 'topic', 'service', 'msg', 'srv'):\n"
+        "    run([verb, '--help'])\n"
+        "run(['topic', 'echo', '--help'])\n"
+        "bad = [m for m in ('rclpy', 'yaml', 'numpy') if m in sys.modules]\n"
+        "assert not bad, bad\n"
+    )
+    subprocess.run([sys.executable, "-c", code], check=True, capture_output=True)
+    baseline = _best_of([sys.executable, "-c", "pass"])
+    for verb in (["topic", "echo"], ["node", "info"], ["service", "call"], ["msg", "show"]):
+        took = _best_of([sys.executable, "-m", "catkinpy", *verb, "--help"])
+        assert took < 3 * baseline, (verb, took, baseline)
