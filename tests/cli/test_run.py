@@ -194,7 +194,7 @@ def test_start_is_fast_and_imports_no_rclpy(workspace: Path) -> None:
     assert result.returncode == 0, result.stderr
     first_line_at = json.loads(result.stdout)["t"]
     imported = {line.rsplit("|", 1)[-1].strip() for line in result.stderr.splitlines()}
-    assert "catkinpy.cli.run_cmd" in imported  # the catkinpy process is in the import log
+    assert "catkinpy.workspace.node_lookup" in imported  # the catkinpy process is logged
     heavy = {"rclpy", "numpy", "jinja2", "yaml"}  # lxml is fine: package.xml is read
     assert not {name.split(".")[0] for name in imported} & heavy
     # Generous bound for a loaded 2-core machine; typically ~0.25 s.
