@@ -45,6 +45,13 @@ def _client(verb: str) -> tuple[Any, ParamClient]:
         raise
 
 
+def _warn_silent(verb: str, client: ParamClient) -> None:
+    from catkinpy.cli.inspect_cmds import warn
+
+    for node in client.silent:
+        warn(f"catkinpy param {verb}: warning: no answer from [{node}]; its parameters left out")
+
+
 def _is_file(arg: str) -> bool:
     return arg == "-" or arg.endswith((".yaml", ".yml")) or not arg.startswith("/")
 
@@ -62,6 +69,7 @@ def param_list(
     graph, client = _client("list")
     with graph:
         names = client.all_names()
+    _warn_silent("list", client)
     prefix = normalize(namespace)
     for name in names:
         if prefix == "/" or name == prefix or name.startswith(prefix + "/"):
@@ -79,6 +87,7 @@ def param_get(
     graph, client = _client("get")
     with graph:
         value = client.get(name)
+    _warn_silent("get", client)
     print(yaml_text(value))
 
 
@@ -138,6 +147,7 @@ def param_dump(
     graph, client = _client("dump")
     with graph:
         tree = client.tree(spaces[0] if spaces else "/")
+    _warn_silent("dump", client)
     text = yaml_text(tree) + "\n"
     if not files or files[0] == "-":
         print(text, end="")

@@ -28,6 +28,8 @@ from catkinpy.ros.param_names import (
 
 CALL_TIMEOUT = 3.0
 NODE_WAIT = 2.5
+# Asking many nodes at once: one that does not answer by then is skipped.
+BULK_TIMEOUT = 1.5
 
 # ParameterType numbers -> (what to call the type, an example value).
 TYPE_NAMES = {
@@ -91,6 +93,8 @@ class ParamClient:
     def __init__(self, graph: Graph) -> None:
         self.graph = graph
         self._clients: dict[str, Any] = {}
+        # Nodes that did not answer a request to many nodes (skipped, not fatal).
+        self.silent: list[str] = []
         self._take(graph.settle())
 
     def _take(self, snapshot: Snapshot) -> None:
@@ -114,8 +118,10 @@ class ParamClient:
 
     # ------------------------------------------------------------ services
 
-    def _calls(self, requests: list[tuple[str, str, Any]]) -> list[Any]:
-        """Responses to (node, service suffix, request) triples, sent at once."""
+    def _calls(self, requests: list[tuple[str, str, Any]], tolerant: bool = False) -> list[Any]:
+        """Responses to (node, service suffix, request) triples, sent at once.
+        `tolerant`: a node that does not answer (stopped, or not spinning)
+        gets None and is remembered in `silent`, instead of failing all."""
         from rcl_interfaces import srv
 
         kinds = {
@@ -130,21 +136,36 @@ class ParamClient:
             if service not in self._clients:
                 self._clients[service] = self.graph.node.create_client(kinds[suffix], service)
             clients.append((service, self._clients[service]))
-        if not self.graph.wait_until(
-            lambda: all(c.service_is_ready() for _s, c in clients), CALL_TIMEOUT
-        ):
-            late = [s for s, c in clients if not c.service_is_ready()]
+        timeout = BULK_TIMEOUT if tolerant else CALL_TIMEOUT
+        self.graph.wait_until(lambda: all(c.service_is_ready() for _s, c in clients), timeout)
+        late = [s for s, c in clients if not c.service_is_ready()]
+        if late and not tolerant:
             raise RosError(
-                f"no answer from {', '.join(late)} within {CALL_TIMEOUT:.0f} s",
+                f"no answer from {', '.join(late)} within {timeout:.0f} s",
                 hint="the node may have stopped: catkinpy node list",
             )
-        futures = [c.call_async(r) for (_s, c), (_n, _x, r) in zip(clients, requests, strict=True)]
-        if not self.graph.wait_until(lambda: all(f.done() for f in futures), CALL_TIMEOUT):
-            raise RosError(
-                f"a parameter request timed out after {CALL_TIMEOUT:.0f} s",
-                hint="the node may be busy or stuck",
-            )
-        return [f.result() for f in futures]
+        futures = [
+            c.call_async(r) if c.service_is_ready() else None
+            for (_s, c), (_n, _x, r) in zip(clients, requests, strict=True)
+        ]
+        pending = [f for f in futures if f is not None]
+        self.graph.wait_until(lambda: all(f.done() for f in pending), timeout)
+        results = []
+        for (node, _x, _r), future in zip(requests, futures, strict=True):
+            if future is not None and future.done():
+                results.append(future.result())
+                continue
+            if not tolerant:
+                raise RosError(
+                    f"node [{node}] did not answer a parameter request within {timeout:.0f} s",
+                    hint="the node may be busy or stuck",
+                )
+            if future is not None:
+                future.cancel()
+            if node not in self.silent:
+                self.silent.append(node)
+            results.append(None)
+        return results
 
     def serves_params(self, node: str) -> bool:
         return f"{node.rstrip('/')}/list_parameters" in self.services
@@ -156,8 +177,15 @@ class ParamClient:
         from rcl_interfaces.srv import ListParameters
 
         asked = [n for n in nodes if self.serves_params(n)]
-        replies = self._calls([(n, "list_parameters", ListParameters.Request()) for n in asked])
-        return {n: sorted(r.result.names) for n, r in zip(asked, replies, strict=True)}
+        replies = self._calls(
+            [(n, "list_parameters", ListParameters.Request()) for n in asked],
+            tolerant=len(asked) > 1,
+        )
+        return {
+            n: sorted(r.result.names)
+            for n, r in zip(asked, replies, strict=True)
+            if r is not None
+        }
 
     def values_of(self, wanted: Mapping[str, list[str]]) -> dict[str, dict[str, Any]]:
         """{node: {param: value}} for the given names of each node."""
@@ -165,11 +193,13 @@ class ParamClient:
 
         asked = [(n, names) for n, names in wanted.items() if names]
         replies = self._calls(
-            [(n, "get_parameters", GetParameters.Request(names=names)) for n, names in asked]
+            [(n, "get_parameters", GetParameters.Request(names=names)) for n, names in asked],
+            tolerant=len(asked) > 1,
         )
         return {
             n: {p: to_python(v) for p, v in zip(names, r.values, strict=True)}
             for (n, names), r in zip(asked, replies, strict=True)
+            if r is not None
         }
 
     def all_names(self) -> list[str]:
