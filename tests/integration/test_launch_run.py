@@ -44,6 +44,15 @@ EXTRA_LAUNCH = """<launch>
 """
 
 
+@pytest.fixture(autouse=True)
+def cli_discovery_profile(monkeypatch: pytest.MonkeyPatch) -> None:
+    """The graph probe discovers as `catkinpy node list` does (catkinpy's
+    Fast DDS profile), when it is this process's first participant."""
+    from catkinpy.resources import fastdds_profile
+
+    monkeypatch.setenv("FASTRTPS_DEFAULT_PROFILES_FILE", str(fastdds_profile()))
+
+
 def launch_argv(*words: str) -> list[str]:
     return [*CATKINPY, "launch", *words]
 
