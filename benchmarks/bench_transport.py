@@ -10,7 +10,7 @@ catkinpy's Fast DDS profile (catkinpy/ros/fastdds_profile.xml).
 
 Run: `.venv/bin/python benchmarks/bench_transport.py [--tries N]`
 (or through `python -m benchmarks`, which calls `run()`).
-The child processes are this file with `--role ...`.
+The child processes are benchmarks/transport_roles.py.
 """
 
 from __future__ import annotations
@@ -44,101 +44,9 @@ from catkinpy.ros.process import PROFILE_VARS, node_environment  # noqa: E402
 BENCH_DOMAIN = "101"
 SLOW_S = 1.0
 RANGES = ("LOCALHOST", "SUBNET")
-SELF = str(Path(__file__).resolve())
+ROLES = str(Path(__file__).resolve().parent / "transport_roles.py")
 # `--profile PATH`: measure another profile than the shipped one (tuning).
 _profile_override: list[str] = []
-
-
-# --- child roles (they import rclpy; the parent never does) -----------------
-
-
-def _role_publisher(kind: str, rate: float) -> None:
-    import rclpy
-    from rclpy.executors import ExternalShutdownException
-    from rclpy.node import Node
-    from rclpy.utilities import try_shutdown
-
-    rclpy.init()
-    node = Node("bench_publisher")
-    msg: Any
-    if kind == "image":
-        from sensor_msgs.msg import Image
-
-        msg = Image(height=480, width=640, encoding="rgb8", step=640 * 3)
-        msg.data = bytes(640 * 480 * 3)
-        pub = node.create_publisher(Image, "bench_image", 5)
-    else:
-        from std_msgs.msg import Header
-
-        msg = Header()
-        pub = node.create_publisher(Header, "bench_small", 10)
-
-    def tick() -> None:
-        if kind == "image":
-            msg.header.stamp = node.get_clock().now().to_msg()
-        else:
-            msg.stamp = node.get_clock().now().to_msg()
-        pub.publish(msg)
-
-    node.create_timer(1.0 / rate, tick)
-    print("ready", flush=True)
-    try:
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    finally:
-        try_shutdown()
-
-
-def _role_discover() -> None:
-    """Fresh process: time to see /bench_publisher and its first message."""
-    import rclpy
-    from rclpy.node import Node
-    from rclpy.utilities import try_shutdown
-    from std_msgs.msg import Header
-
-    rclpy.init()
-    node = Node("bench_discoverer")
-    got: list[float] = []
-    node.create_subscription(Header, "bench_small", lambda _m: got.append(time.monotonic()), 10)
-    start = time.monotonic()
-    seen_at: float | None = None
-    deadline = start + 10.0
-    while time.monotonic() < deadline and (seen_at is None or not got):
-        rclpy.spin_once(node, timeout_sec=0.005)
-        if seen_at is None and "bench_publisher" in node.get_node_names():
-            seen_at = time.monotonic()
-    node_s = (seen_at - start) if seen_at is not None else None
-    msg_s = (got[0] - start) if got else None
-    print(json.dumps({"node": node_s, "message": msg_s}), flush=True)
-    try_shutdown()
-
-
-def _role_latency(frames: int) -> None:
-    import rclpy
-    from rclpy.node import Node
-    from rclpy.time import Time
-    from rclpy.utilities import try_shutdown
-    from sensor_msgs.msg import Image
-
-    rclpy.init()
-    node = Node("bench_receiver")
-    lat: list[float] = []
-    skip = [15]  # the first frames include discovery and allocation
-
-    def receive(msg: Image) -> None:
-        now = node.get_clock().now()
-        if skip[0] > 0:
-            skip[0] -= 1
-            return
-        lat.append((now - Time.from_msg(msg.header.stamp)).nanoseconds / 1e6)
-
-    node.create_subscription(Image, "bench_image", receive, 5)
-    deadline = time.monotonic() + 30.0
-    while len(lat) < frames and time.monotonic() < deadline:
-        rclpy.spin_once(node, timeout_sec=0.1)
-    print(json.dumps({"latency_ms": lat}), flush=True)
-    try_shutdown()
 
 
 # --- the parent: orchestration and figures -----------------------------------
@@ -159,7 +67,7 @@ def _env(with_profile: bool, discovery_range: str) -> dict[str, str]:
 
 def _start(role: Sequence[str], env: dict[str, str]) -> subprocess.Popen[str]:
     proc = subprocess.Popen(
-        [sys.executable, SELF, "--role", *role],
+        [sys.executable, ROLES, *role],
         env=env,
         stdout=subprocess.PIPE,
         text=True,
@@ -205,7 +113,7 @@ def measure_discovery(with_profile: bool, discovery_range: str, tries: int) -> d
     try:
         for _ in range(tries):
             out = subprocess.run(
-                [sys.executable, SELF, "--role", "discover"],
+                [sys.executable, ROLES, "discover"],
                 env=env, capture_output=True, text=True, timeout=30,
             )
             result = json.loads(out.stdout.strip().splitlines()[-1])
@@ -230,7 +138,7 @@ def measure_latency(with_profile: bool, frames: int) -> dict[str, float]:
     pub = _start(["publisher", "image", "30"], env)
     try:
         out = subprocess.run(
-            [sys.executable, SELF, "--role", "latency", str(frames)],
+            [sys.executable, ROLES, "latency", str(frames)],
             env=env, capture_output=True, text=True, timeout=60,
         )
     finally:
@@ -353,7 +261,6 @@ def run(tries: int | None = None, frames: int = 150) -> list[Result]:
 
 def main(argv: Sequence[str]) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0] if __doc__ else None)
-    parser.add_argument("--role", nargs="+")
     parser.add_argument("--tries", type=int, default=None)
     parser.add_argument("--frames", type=int, default=150)
     parser.add_argument("--profile", help="a Fast DDS profile to compare instead of catkinpy's")
@@ -361,15 +268,6 @@ def main(argv: Sequence[str]) -> int:
     options = parser.parse_args(argv)
     if options.profile:
         _profile_override.append(str(Path(options.profile).resolve()))
-    if options.role:
-        role, *rest = options.role
-        if role == "publisher":
-            _role_publisher(rest[0], float(rest[1]))
-        elif role == "discover":
-            _role_discover()
-        elif role == "latency":
-            _role_latency(int(rest[0]))
-        return 0
     from benchmarks.__main__ import report
 
     results = run(options.tries, 0 if options.discovery_only else options.frames)
