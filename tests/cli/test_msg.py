@@ -4,9 +4,9 @@ verbs' --help staying fast (no rclpy, no yaml imported)."""
 from __future__ import annotations
 
 import os
+import resource
 import subprocess
 import sys
-import time
 
 import pytest
 
@@ -95,12 +95,16 @@ def _user_env() -> dict[str, str]:
     return {k: v for k, v in os.environ.items() if k not in hidden}
 
 
-def _best_of(argv: list[str], runs: int = 5) -> float:
+def _best_of(argv: list[str], runs: int = 7) -> float:
+    """Least CPU time (user + system) of `runs` runs: on a shared 2-core
+    machine wall time measures the neighbours as much as the command."""
     best = float("inf")
     for _ in range(runs):
-        started = time.perf_counter()
+        before = resource.getrusage(resource.RUSAGE_CHILDREN)
         subprocess.run(argv, check=True, capture_output=True, env=_user_env())
-        best = min(best, time.perf_counter() - started)
+        after = resource.getrusage(resource.RUSAGE_CHILDREN)
+        used = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+        best = min(best, used)
     return best
 
 
