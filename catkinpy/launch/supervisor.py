@@ -28,6 +28,7 @@ from catkinpy.fsutil import atomic_write
 from catkinpy.launch.log_files import RunFiles, create_run_files
 from catkinpy.launch.param_files import global_params_file, node_params_file
 from catkinpy.launch.plan import LaunchPlan, Node
+from catkinpy.launch.rosparam_commands import apply_rosparam_commands
 from catkinpy.launch.spawn import PackageFinder, ProcessSpec, node_spec, param_server_spec
 from catkinpy.launch.summary import summary_text
 from catkinpy.launch.supervised import Supervisor
@@ -106,6 +107,9 @@ def _run(
     supervisor.out(f"... logging to {files.supervisor_log}")
     supervisor.out("Press Ctrl-C to interrupt")
     supervisor.out(summary_text(plan))
+    plan, notes = apply_rosparam_commands(plan, cwd)
+    for note in notes:
+        supervisor.out(note)
     core = _param_server(plan, files, environ, supervisor)
     finder = options.find_package or _default_finder(cwd, environ)
 

@@ -381,3 +381,20 @@ def test_run_plan_unknown_executable_is_an_error_naming_the_node(tmp_path: Path)
         rec.err
     )
     assert "\nhint: " in rec.err
+
+
+def test_rosparam_delete_and_dump_before_the_nodes_start(tmp_path: Path) -> None:
+    from catkinpy.launch.rosparam_commands import apply_rosparam_commands
+
+    plan = load_text(tmp_path, """<launch>
+      <rosparam>{cam: {rate: 30, size: {w: 640}}, other: 1, gone: {a: 1}}</rosparam>
+      <rosparam command="delete" param="gone"/>
+      <rosparam command="delete" param="never_set"/>
+      <rosparam command="dump" param="cam" file="cam.yaml"/>
+      </launch>""")
+    after, notes = apply_rosparam_commands(plan, tmp_path)
+    assert sorted(after.params) == ["/cam/rate", "/cam/size/w", "/other"]
+    assert sorted(plan.params) == ["/cam/rate", "/cam/size/w", "/gone/a", "/other"]
+    assert yaml.safe_load((tmp_path / "cam.yaml").read_text()) == {"rate": 30, "size": {"w": 640}}
+    assert any("parameter [/never_set] is not set" in note for note in notes)
+    assert any(note.endswith(f"to {tmp_path / 'cam.yaml'}") for note in notes)
