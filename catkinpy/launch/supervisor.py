@@ -62,8 +62,13 @@ class Console:
     def streams(cls, out: TextIO, err: TextIO) -> Console:
         def writer(stream: TextIO) -> Callable[[str], object]:
             def write(text: str) -> None:
-                stream.write(text)
-                stream.flush()
+                # A closed console (`catkinpy launch ... | head`) must not
+                # stop the supervision: the nodes still need stopping.
+                try:
+                    stream.write(text)
+                    stream.flush()
+                except (OSError, ValueError):
+                    pass
 
             return write
 

@@ -398,3 +398,42 @@ def test_rosparam_delete_and_dump_before_the_nodes_start(tmp_path: Path) -> None
     assert yaml.safe_load((tmp_path / "cam.yaml").read_text()) == {"rate": 30, "size": {"w": 640}}
     assert any("parameter [/never_set] is not set" in note for note in notes)
     assert any(note.endswith(f"to {tmp_path / 'cam.yaml'}") for note in notes)
+
+
+SUPERVISOR_SCRIPT = """
+import sys
+from pathlib import Path
+from catkinpy.launch.log_files import RunFiles
+from catkinpy.launch.spawn import ProcessSpec
+from catkinpy.launch.supervised import Supervisor
+from catkinpy.launch.supervisor import Console
+spec = ProcessSpec("sleeper-1", ["sleep", "60"], {"PATH": "/usr/bin:/bin"}, Path("."))
+console = Console.streams(sys.stdout, sys.stderr)
+Supervisor(2.0, 1.0, console, RunFiles("r", Path(sys.argv[1]))).run(None, [spec])
+"""
+
+
+@pytest.mark.timeout(30)
+def test_nodes_die_with_a_sigkilled_supervisor(tmp_path: Path) -> None:
+    import subprocess
+    import sys
+
+    from tests.support.procs import wait_for
+
+    parent = subprocess.Popen(
+        [sys.executable, "-c", SUPERVISOR_SCRIPT, str(tmp_path)],
+        stdout=subprocess.PIPE, text=True, cwd=Path(__file__).resolve().parents[2],
+    )  # fmt: skip
+    try:
+        assert parent.stdout is not None
+        line = parent.stdout.readline()
+        match = re.search(r"process\[sleeper-1\]: started with pid \[(\d+)\]", line)
+        assert match, line
+        child = int(match.group(1))
+        assert not gone(child)
+        parent.kill()
+        parent.wait(timeout=5)
+        wait_for(lambda: gone(child), 2.0, what="the node to die with its supervisor")
+    finally:
+        parent.kill()
+        parent.wait()
