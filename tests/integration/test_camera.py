@@ -14,6 +14,7 @@ import pytest
 from PIL import Image as PillowImage
 
 from catkinpy.bundled.camera_frames import moving_level
+from tests.conftest import CATKINPY
 from tests.support.bundled import TOPIC, assert_quiet_exit, camera_argv, set_parameter
 from tests.support.graph import GraphProbe
 from tests.support.procs import ProcessGroup
@@ -146,4 +147,17 @@ def test_empty_folder_fails_with_one_line(tmp_path: Path, ros_env: dict[str, str
 def test_sigint_ends_the_camera_quietly(procs: ProcessGroup, graph: GraphProbe) -> None:
     camera = procs.start(camera_argv())
     frames(graph, 1)
+    assert_quiet_exit(camera, signal.SIGINT)
+
+
+def test_catkinpy_run_starts_the_camera_with_ros1_arguments(
+    procs: ProcessGroup, graph: GraphProbe, tmp_path: Path
+) -> None:
+    # rosrun's forms: _param:=value (typed as ROS 1 types it), __name:=...
+    camera = procs.start(
+        [*CATKINPY, "run", "astra_launch", "camera", "_pattern:=constant", "_brightness:=33",
+         "_rate:=50"],
+        cwd=tmp_path,
+    )
+    assert brightness(frames(graph, 1)[0]) == 33
     assert_quiet_exit(camera, signal.SIGINT)

@@ -14,6 +14,7 @@ import numpy
 import pytest
 from PIL import Image as PillowImage
 
+from tests.conftest import CATKINPY
 from tests.support.bundled import assert_quiet_exit, camera_argv, saver_argv
 from tests.support.graph import GraphProbe
 from tests.support.procs import ProcessGroup, wait_for
@@ -180,3 +181,19 @@ def test_bad_parameters_fail_with_one_line(
     assert len(lines) == 1, result.stderr
     assert lines[0].startswith("image_saver: error: ")
     assert message in lines[0]
+
+
+def test_catkinpy_run_image_saver_as_in_the_tutorial(
+    procs: ProcessGroup, graph: GraphProbe, tmp_path: Path
+) -> None:
+    procs.start([*CATKINPY, "run", "astra_launch", "camera", "_rate:=30"], cwd=tmp_path)
+    saver = procs.start(
+        [*CATKINPY, "run", "image_view", "image_saver", "image:=/camera/rgb/image_raw",
+         "_save_all_image:=false", f"_filename_format:={tmp_path}/image%04d.%s"],
+        cwd=tmp_path,
+    )
+    graph.wait_for_node("/image_saver")
+    call_save(graph)
+    saver.wait_output(r"Saved image .*image0000\.jpg")
+    assert [p.name for p in images_in(tmp_path)] == ["image0000.jpg"]
+    assert_quiet_exit(saver, signal.SIGTERM)
