@@ -263,7 +263,6 @@ class Supervisor:
 
     def _shutdown(self) -> None:
         self.shutting_down = True
-        self.out("shutting down processing monitor...")
         # Nodes in reverse order of start, then the param server (roslaunch
         # stops its core processes last); all signalled at once, as
         # roslaunch's killer threads do.
@@ -300,6 +299,9 @@ class Supervisor:
         for proc in targets:
             if proc.popen is not None and proc.popen.poll() is not None:
                 self._reap(proc)
+        # roslaunch's order: its monitor thread kills the processes, then the
+        # main thread reports the monitor's shutdown.
+        self.out("shutting down processing monitor...")
         if self.errors:
             self.failed = True
             self.err("Shutdown errors:\n" + "\n".join(f" * {e}" for e in self.errors))
