@@ -132,6 +132,8 @@ def _basic(value: Any, typename: str, path: str) -> Any:
             return bool(value)
         raise _fail(path, "bool (true/false)", value)
     if typename in _FLOATS:
+        if isinstance(value, str) and value.strip().lower().lstrip("+-.") in ("inf", "nan"):
+            return float(value.strip().replace(".", ""))  # `inf`, `-inf`, `nan` as echo shows them
         if isinstance(value, bool) or not isinstance(value, int | float):
             raise _fail(path, _BASIC_NAMES.get(typename, typename), value)
         return float(value)
@@ -271,9 +273,20 @@ def _quoted(text: str) -> str:
 
 
 def _scalar(value: Any) -> str:
-    if isinstance(value, float) and (math.isinf(value) or math.isnan(value)):
-        return str(value)
+    if isinstance(value, float) and not isinstance(value, bool):
+        return _float_text(value)
     return str(value)
+
+
+def _float_text(value: float) -> str:
+    """Python's shortest repr, as genpy prints floats; `inf`/`nan` stay as ROS 1
+    shows them (LaserScan ranges), and an exponent gets a `.0` so YAML 1.1
+    (PyYAML) reads `1.0e+20` back as a float, not the string `1e+20`."""
+    text = repr(float(value))
+    if math.isinf(value) or math.isnan(value) or "e" not in text or "." in text:
+        return text
+    mantissa, exponent = text.split("e")
+    return f"{mantissa}.0e{exponent}"
 
 
 def _array_text(items: list[Any], slot: Any, indent: str, noarr: bool) -> str:
@@ -292,7 +305,7 @@ def _array_text(items: list[Any], slot: Any, indent: str, noarr: bool) -> str:
         if dumped.startswith("["):
             return dumped
         return "\n" + "\n".join(indent + line for line in dumped.splitlines())
-    return str(to_value(items, slot))
+    return "[" + ", ".join(_scalar(v) for v in to_value(items, slot)) + "]"
 
 
 def _field_text(value: Any, slot: Any, indent: str, noarr: bool) -> str:
