@@ -57,6 +57,14 @@ COMMAND_MODULES: list[str] = [
     "shell_cmds",
     "run_cmd",
     "launch_cmd",
+    "node_cmds",
+    "topic_cmds",
+    "service_cmds",
+    "msg_cmds",
+    "param_cmds",
+    "graph_cmd",
+    "node_kill_cmd",
+    "find_cmds",
 ]
 
 
