@@ -17,7 +17,7 @@ def node_kill(
 
     Example: catkinpy node kill /tutorial_pkg_node
     """
-    from catkinpy.cli.inspect_cmds import open_graph
+    from catkinpy.cli.inspect_cmds import open_graph, warn
     from catkinpy.errors import RosError, UsageError
     from catkinpy.ros.node_kill import NodeKiller
 
@@ -34,9 +34,23 @@ def node_kill(
             if not yes and not typer.confirm("Are you sure you want to kill all nodes?"):
                 return
         # Every name is resolved before anything is signalled: a typo kills nothing.
-        targets = [killer.locate(n) for n in dict.fromkeys(names)]
+        # With -a a node whose process cannot be told is left alone (and reported).
+        targets = []
+        skipped: list[str] = []
+        for name in dict.fromkeys(names):
+            try:
+                targets.append(killer.locate(name))
+            except RosError as error:
+                if not kill_all:
+                    raise
+                warn(f"catkinpy node kill: warning: {error.message}; left running")
+                skipped.append(name)
         failed = []
+        ended: set[int] = set()
         for target in targets:
+            if target.pid in ended:  # a sibling of a node already ended
+                continue
+            ended.add(target.pid)
             print(f"killing {target.node}", flush=True)
             for sibling in target.siblings:
                 print(f"  (also ends {sibling}: same process {target.pid})", flush=True)
@@ -48,7 +62,13 @@ def node_kill(
             + ", ".join(f"{t.node} (pid {t.pid})" for t in failed),
             hint=f"end it by force: kill -9 {' '.join(str(t.pid) for t in failed)}",
         )
-    print("killed")
+    if targets:
+        print("killed")
+    if skipped:
+        raise RosError(
+            f"left running: {', '.join(skipped)} (catkinpy cannot tell their processes)",
+            hint="stop them where they were started",
+        )
 
 
 def register(root: typer.Typer) -> None:
