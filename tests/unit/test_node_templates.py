@@ -46,7 +46,13 @@ def test_node_name_comes_from_the_context(stage: str) -> None:
     assert 'super().__init__("example_node")' not in text
 
 
-def test_missing_context_is_an_error() -> None:
+@pytest.mark.parametrize("stage", STAGES)
+def test_node_name_defaults_to_the_tutorials(stage: str) -> None:
+    text = render(node_template(stage), package="tutorial_pkg")
+    assert text == rendered(stage)
+
+
+def test_missing_package_is_an_error() -> None:
     with pytest.raises(jinja2.UndefinedError):
         render(node_template("basic"), node_name="example_node")
 
