@@ -144,3 +144,31 @@ def test_without_an_inspection_option_says_what_to_use(
     assert (code, out) == (2, "")
     assert err.startswith("catkinpy launch: error: running launch files: use one of "
                           "--nodes/--args/--dump-params/--files/--ros-args\n")
+
+
+def test_learner_workspace_with_bundled_camera_and_image_saver(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """The tutorial's own layout: tutorial_pkg in the learner's workspace,
+    astra_launch and image_view from catkinpy's bundled packages."""
+    monkeypatch.delenv("ROS_PACKAGE_PATH")
+    package = tmp_path / "ros_workspace" / "src" / "tutorial_pkg"
+    (package / "src").mkdir(parents=True)
+    (package.parent / "CMakeLists.txt").write_text("# toplevel\n")
+    source = PKGS / "tutorial_pkg"
+    (package / "package.xml").write_text((source / "package.xml").read_text())
+    (package / "CMakeLists.txt").write_text(
+        "cmake_minimum_required(VERSION 3.0.2)\nproject(tutorial_pkg)\n"
+        "add_executable(${PROJECT_NAME}_node src/tutorial_pkg_node.py)\n"
+    )
+    (package / "src" / "tutorial_pkg_node.py").write_text("print('node')\n")
+    (package / "launch").mkdir()
+    for launch_file in (source / "launch").iterdir():
+        (package / "launch" / launch_file.name).write_text(launch_file.read_text())
+    monkeypatch.chdir(package / "launch")
+    code, out, err = launch(capsys, "tutorial_pkg", "tutorial_2.launch", "--nodes")
+    assert (code, out, err) == (0, "/camera\n/tutorial_pkg_node\n/image_saver\n", "")
+    code, out, _ = launch(capsys, "tutorial_pkg", "tutorial_2.launch", "--args",
+                          "tutorial_pkg_node")
+    assert out == (f"{sys.executable} -m catkinpy.ros.node_exec "
+                   f"{package / 'src' / 'tutorial_pkg_node.py'} __name:=tutorial_pkg_node\n")
