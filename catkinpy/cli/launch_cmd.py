@@ -17,11 +17,12 @@ if TYPE_CHECKING:
     from catkinpy.launch.plan import LaunchPlan, Node
 
 HELP = (
-    "Read a ROS 1 XML launch file (mirrors roslaunch): PKG FILE.launch finds the file in "
-    "the package, PATH names it directly; name:=value sets the file's <arg>s.\n\n"
+    "Run a ROS 1 XML launch file (mirrors roslaunch): PKG FILE.launch finds the file in "
+    "the package, PATH names it directly; name:=value sets the file's <arg>s. Ctrl-C stops "
+    "every node (SIGINT, then SIGTERM, then SIGKILL).\n\n"
     "--nodes, --args NODE, --dump-params and --files print what roslaunch prints; "
-    "--ros-args prints each node's ROS 2 command line. Nothing is started.\n\n"
-    "Example: catkinpy launch tutorial_pkg tutorial_2.launch use_gazebo:=true --nodes"
+    "--ros-args prints each node's ROS 2 command line; with these nothing is started.\n\n"
+    "Example: catkinpy launch tutorial_pkg tutorial_2.launch use_gazebo:=true"
 )
 INSPECTIONS = "--nodes/--args/--dump-params/--files/--ros-args"
 
@@ -94,6 +95,37 @@ def program_for(node: Node) -> list[str]:
     return [str(target.path)]
 
 
+def load_with_warnings(words: list[str]) -> LaunchPlan:
+    if not words:
+        raise UsageError("give PKG FILE.launch or PATH")
+    plan = load(words)
+    for warning in plan.warnings:
+        typer.echo(f"catkinpy launch: warning: {warning}", err=True)
+    return plan
+
+
+def run_launch(
+    words: list[str], sigint_timeout: float, sigterm_timeout: float, screen: bool
+) -> int:
+    """Start the plan's nodes and supervise them until the launch ends."""
+    import dataclasses
+    import sys
+
+    from catkinpy.launch.supervisor import SupervisorOptions, console_for_cli, run_plan
+
+    for label, value in (("--sigint-timeout", sigint_timeout),
+                         ("--sigterm-timeout", sigterm_timeout)):  # fmt: skip
+        if not value > 0:
+            raise UsageError(f"{label} must be a positive number of seconds, not {value}")
+    plan = load_with_warnings(words)
+    if screen:
+        plan.nodes = [dataclasses.replace(node, output="screen") for node in plan.nodes]
+    options = SupervisorOptions(
+        sigint_timeout=sigint_timeout, sigterm_timeout=sigterm_timeout, bold=sys.stdout.isatty()
+    )
+    return run_plan(plan, options, console_for_cli())
+
+
 def inspect(
     words: list[str], nodes: bool, node_args: str | None, dump_params: bool, files: bool,
     ros_args: bool,
@@ -101,18 +133,9 @@ def inspect(
     chosen = [nodes, node_args is not None, dump_params, files, ros_args]
     if sum(chosen) > 1:
         raise UsageError(f"give only one of {INSPECTIONS}")
-    if not any(chosen):
-        raise UsageError(
-            f"running launch files: use one of {INSPECTIONS}",
-            hint="running the nodes of a launch file is not available in this version yet",
-        )
-    if not words:
-        raise UsageError("give PKG FILE.launch or PATH")
     from catkinpy.launch import dump, ros2_args
 
-    plan = load(words)
-    for warning in plan.warnings:
-        typer.echo(f"catkinpy launch: warning: {warning}", err=True)
+    plan = load_with_warnings(words)
     if nodes:
         output = dump.node_list(plan)
     elif node_args is not None:
@@ -143,5 +166,19 @@ def register(app: typer.Typer) -> None:
         ros_args: bool = typer.Option(
             False, "--ros-args", help="Print each node's ROS 2 command line (--ros-args ...)."
         ),
+        screen: bool = typer.Option(
+            False, "--screen", help="Show every node's output on the console (output=screen)."
+        ),
+        sigint_timeout: float = typer.Option(
+            2.0, "--sigint-timeout", metavar="SECONDS",
+            help="On stop, how long a node has after SIGINT before SIGTERM.",
+        ),
+        sigterm_timeout: float = typer.Option(
+            1.0, "--sigterm-timeout", metavar="SECONDS",
+            help="After SIGTERM, how long before SIGKILL.",
+        ),
     ) -> None:
-        inspect(list(words or []), nodes, node_args, dump_params, files, ros_args)
+        if any([nodes, node_args is not None, dump_params, files, ros_args]):
+            inspect(list(words or []), nodes, node_args, dump_params, files, ros_args)
+            return
+        raise typer.Exit(run_launch(list(words or []), sigint_timeout, sigterm_timeout, screen))

@@ -137,13 +137,28 @@ def test_inspection_imports_no_rclpy(tmp_path: Path) -> None:
     assert done.stdout.startswith("/camera/camera/height: 480\n")
 
 
-def test_without_an_inspection_option_says_what_to_use(
-    capsys: pytest.CaptureFixture[str],
+def test_without_an_inspection_option_the_nodes_run(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
 ) -> None:
-    code, out, err = launch(capsys, "tutorial_pkg", "tutorial_2.launch")
-    assert (code, out) == (2, "")
-    assert err.startswith("catkinpy launch: error: running launch files: use one of "
-                          "--nodes/--args/--dump-params/--files/--ros-args\n")
+    """The corpus's stand-in nodes exit at once: the launch starts both, logs
+    the second's output under ROS_HOME/log/<run_id>, and ends when both died."""
+    monkeypatch.setenv("HOME", str(tmp_path))
+    monkeypatch.delenv("ROS_HOME", raising=False)
+    monkeypatch.delenv("ROS_LOG_DIR", raising=False)
+    path = tmp_path / "quick.launch"
+    path.write_text('<launch>\n<node pkg="demo_pkg" type="talker" name="a" output="screen"/>\n'
+                    '<node pkg="demo_pkg" type="talker" name="b"/>\n</launch>\n')
+    code, out, _ = launch(capsys, str(path))
+    assert code == 0
+    assert "process[a-1]: started with pid [" in out
+    assert f"[b-2] output in {tmp_path / '.ros' / 'log'}" in out
+    assert "all processes on machine have died, roslaunch will exit" in out
+
+
+def test_stop_timeouts_must_be_positive(capsys: pytest.CaptureFixture[str]) -> None:
+    code, _, err = launch(capsys, "tutorial_pkg", "tutorial_2.launch", "--sigterm-timeout", "0")
+    assert code == 2
+    assert "--sigterm-timeout must be a positive number of seconds" in err
 
 
 def test_learner_workspace_with_bundled_camera_and_image_saver(
