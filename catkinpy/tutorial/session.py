@@ -1,0 +1,227 @@
+"""The processes one tutorial check runs: the simulated camera (pattern
+constant, a known brightness), the image saver when a check needs it (saving
+only on request, into a temporary folder), the learner's node through its
+devel relay, and the rclpy probe (catkinpy/ros/tutorial_probe.py) that looks
+at the graph.
+
+Everything runs on a private ROS_DOMAIN_ID with localhost discovery, each
+process in its own session, and is stopped on exit (SIGINT, then SIGKILL for
+the whole process group), whatever happened.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import random
+import re
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from types import TracebackType
+from typing import IO, Any
+
+from catkinpy.errors import TutorialError
+
+DOMAIN_VAR = "CATKINPY_TUTORIAL_DOMAIN_ID"
+CAMERA_SIZE = ("160", "120")  # small frames: the brightness is the same, the CPU cost is not
+CAMERA_RATE = "60.0"  # 100 frames (the node's save period) in under 2 s
+STOP_TIMEOUT = 3.0
+
+
+def free_domain_id(env: Mapping[str, str]) -> int:
+    """$CATKINPY_TUTORIAL_DOMAIN_ID, else a random id in 1..100 that no local
+    participant uses (the learner's own nodes stay out of the check)."""
+    if env.get(DOMAIN_VAR, "").strip().isdigit():
+        return int(env[DOMAIN_VAR])
+    from catkinpy.ros.graph import local_participants
+
+    candidates = list(range(1, 101))
+    random.shuffle(candidates)
+    for domain in candidates:
+        if not local_participants(domain):
+            return domain
+    return candidates[0]
+
+
+@dataclass
+class Started:
+    label: str
+    popen: subprocess.Popen[bytes]
+    log: Path
+
+    def output(self) -> str:
+        try:
+            return self.log.read_text(encoding="utf-8", errors="replace")
+        except FileNotFoundError:
+            return ""
+
+    def exited(self) -> int | None:
+        return self.popen.poll()
+
+    def last_lines(self, count: int = 3) -> str:
+        lines = [line for line in self.output().splitlines() if line.strip()]
+        return " | ".join(lines[-count:])
+
+
+@dataclass
+class Session:
+    workspace: Path
+    base_env: Mapping[str, str]
+    brightness: int = field(default_factory=lambda: random.randint(40, 210))
+    started: list[Started] = field(default_factory=list)
+    probe: subprocess.Popen[str] | None = None
+
+    def __post_init__(self) -> None:
+        from catkinpy.ros.process import node_environment
+
+        self._tmp = tempfile.TemporaryDirectory(prefix="catkinpy-tutorial-")
+        self.folder = Path(self._tmp.name)
+        self.images = self.folder / "images"
+        self.images.mkdir()
+        env = dict(self.base_env)
+        env["ROS_DOMAIN_ID"] = str(free_domain_id(env))
+        env["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
+        env["ROS_HOME"] = str(self.folder / "ros_home")
+        self.env = node_environment(env)
+
+    # -- processes -----------------------------------------------------------
+    def _start(self, label: str, argv: Sequence[str]) -> Started:
+        log = self.folder / f"{label}.log"
+        with log.open("wb") as handle:
+            popen = subprocess.Popen(
+                list(argv), cwd=self.workspace, env=self.env, stdout=handle,
+                stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL, start_new_session=True,
+            )  # fmt: skip
+        started = Started(label, popen, log)
+        self.started.append(started)
+        return started
+
+    def _bundled(self, package: str, node: str, args: Sequence[str]) -> list[str]:
+        from catkinpy.resources import bundled_dir
+        from catkinpy.ros.process import node_command
+
+        return node_command(bundled_dir() / package / "nodes" / f"{node}.py", args)
+
+    def start_camera(self) -> Started:
+        width, height = CAMERA_SIZE
+        args = [
+            "_pattern:=constant", f"_brightness:={self.brightness}", f"_width:={width}",
+            f"_height:={height}", f"_rate:={CAMERA_RATE}",
+        ]  # fmt: skip
+        return self._start("camera", self._bundled("astra_launch", "camera", args))
+
+    def start_image_saver(self) -> Started:
+        args = [
+            "_save_all_image:=false", f"_filename_format:={self.images}/image%04d.%s",
+            "image:=/camera/rgb/image_raw",
+        ]  # fmt: skip
+        return self._start("image_saver", self._bundled("image_view", "image_saver", args))
+
+    def start_node(self, package: str, executable: str, args: Sequence[str]) -> Started:
+        relay = self.workspace / "devel" / "lib" / package / executable
+        if not relay.is_file():
+            raise TutorialError(f"{relay} does not exist", hint="run catkinpy make")
+        return self._start(f"node_{len(self.started)}", [str(relay), *args])
+
+    def stop(self, started: Started) -> None:
+        popen = started.popen
+        if popen.poll() is None:
+            try:
+                os.killpg(popen.pid, signal.SIGINT)
+            except ProcessLookupError:
+                pass
+            try:
+                popen.wait(timeout=STOP_TIMEOUT)
+            except subprocess.TimeoutExpired:
+                pass
+        try:  # also whatever the process left in its group
+            os.killpg(popen.pid, signal.SIGKILL)
+        except (ProcessLookupError, PermissionError):
+            pass
+        try:
+            popen.wait(timeout=STOP_TIMEOUT)
+        except subprocess.TimeoutExpired:
+            pass
+
+    # -- probe ---------------------------------------------------------------
+    def _probe(self) -> subprocess.Popen[str]:
+        if self.probe is None:
+            self.probe = subprocess.Popen(
+                [sys.executable, "-m", "catkinpy.ros.tutorial_probe"], env=self.env,
+                stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
+                text=True, start_new_session=True,
+            )  # fmt: skip
+            self._read(self.probe, 30.0)
+        return self.probe
+
+    def _read(self, probe: subprocess.Popen[str], timeout: float) -> dict[str, Any]:
+        assert probe.stdout is not None
+        import selectors
+
+        with selectors.DefaultSelector() as selector:
+            selector.register(probe.stdout, selectors.EVENT_READ)
+            if not selector.select(timeout):
+                raise TutorialError("the graph probe did not answer", hint="run the check again")
+        line = probe.stdout.readline()
+        if not line:
+            raise TutorialError("the graph probe ended", hint="run the check again")
+        answer = json.loads(line)
+        assert isinstance(answer, dict)
+        return answer
+
+    def ask(self, op: str, **request: Any) -> dict[str, Any]:
+        """One probe request (see tutorial_probe.py); its JSON answer."""
+        probe = self._probe()
+        stdin: IO[str] | None = probe.stdin
+        assert stdin is not None
+        stdin.write(json.dumps({"op": op, **request}) + "\n")
+        stdin.flush()
+        return self._read(probe, float(request.get("timeout", 5.0)) * 2 + 10.0)
+
+    def wait_output(self, started: Started, pattern: str, timeout: float) -> re.Match[str] | None:
+        regex = re.compile(pattern, re.MULTILINE)
+        deadline = time.monotonic() + timeout
+        while True:
+            match = regex.search(started.output())
+            if match or started.exited() is not None or time.monotonic() >= deadline:
+                return match or regex.search(started.output())
+            time.sleep(0.1)
+
+    def image_files(self) -> list[Path]:
+        return sorted(p for p in self.images.iterdir() if not p.name.startswith("."))
+
+    # -- lifetime ------------------------------------------------------------
+    def close(self) -> None:
+        if self.probe is not None:
+            if self.probe.poll() is None and self.probe.stdin is not None:
+                try:
+                    self.probe.stdin.write('{"op": "quit"}\n')
+                    self.probe.stdin.close()
+                    self.probe.wait(timeout=STOP_TIMEOUT)
+                except (OSError, subprocess.TimeoutExpired):
+                    pass
+            if self.probe.poll() is None:
+                os.killpg(self.probe.pid, signal.SIGKILL)
+                self.probe.wait()
+            if self.probe.stdout is not None:
+                self.probe.stdout.close()
+        for started in reversed(self.started):
+            self.stop(started)
+        self._tmp.cleanup()
+
+    def __enter__(self) -> Session:
+        return self
+
+    def __exit__(
+        self,
+        kind: type[BaseException] | None,
+        error: BaseException | None,
+        tb: TracebackType | None,
+    ) -> None:
+        self.close()

@@ -1,0 +1,5 @@
+title: Create a package
+checks:
+  - workspace_initialised
+  - package_exists: tutorial_pkg
+  - make_passes
