@@ -209,3 +209,58 @@ def test_respawn_global_params_and_required(
     assert "REQUIRED process [tutorial_pkg_node-3] has died!\n" in output
     assert "Initiating shutdown!\n" in output
     wait_all_gone(list(pids(proc).values()), 5)
+
+
+DEAF_NODE = """#!/bin/sh
+trap '' INT
+echo ready
+exec sleep 30
+"""
+
+
+@pytest.fixture
+def shell_workspace(tmp_path: Path) -> Path:
+    """A package whose node is a shell script that ignores SIGINT."""
+    from tests.support.trees import cmake_lists, make_tree, package_xml
+
+    ws = make_tree(tmp_path / "shell_ws", {
+        "src/CMakeLists.txt": "# toplevel\n",
+        "src/fake/package.xml": package_xml("fake"),
+        "src/fake/CMakeLists.txt": cmake_lists("fake"),
+        "src/fake/scripts/deaf": DEAF_NODE,
+        "src/fake/launch/deaf.launch":
+            '<launch><node pkg="fake" type="deaf" name="deaf" output="screen"/></launch>\n',
+    })  # fmt: skip
+    (ws / "src/fake/scripts/deaf").chmod(0o755)
+    return ws
+
+
+@pytest.mark.timeout(60)
+def test_cli_sigint_timeout_then_sigterm(shell_workspace: Path, procs: ProcessGroup) -> None:
+    proc = procs.start(
+        launch_argv("fake", "deaf.launch", "--sigint-timeout", "0.3", "--sigterm-timeout", "0.5"),
+        cwd=shell_workspace,
+    )
+    proc.wait_output(r"^ready$", timeout=20)
+    started = time.monotonic()
+    proc.signal(signal.SIGINT)
+    code = proc.wait(timeout=10)
+    elapsed = time.monotonic() - started
+    assert code == 0, proc.output()  # SIGTERM was enough: no SIGKILL needed
+    assert "[deaf-1] escalating to SIGTERM\n" in proc.output()
+    assert 0.3 <= elapsed < 2.0, elapsed
+
+
+@pytest.mark.timeout(60)
+def test_cli_usage_and_missing_file(shell_workspace: Path, ros_env: dict[str, str]) -> None:
+    def launch(*words: str) -> subprocess.CompletedProcess[str]:
+        return subprocess.run(launch_argv(*words), cwd=shell_workspace, env=ros_env,
+                              capture_output=True, text=True, timeout=30)  # fmt: skip
+
+    negative = launch("fake", "deaf.launch", "--sigint-timeout", "-1")
+    assert negative.returncode == 2
+    assert "--sigint-timeout must be 0 or more seconds" in negative.stderr
+    missing = launch("fake", "nope.launch")
+    assert missing.returncode == 1 and missing.stdout == ""
+    assert missing.stderr.startswith("catkinpy launch: error: no launch file nope.launch")
+    assert "Traceback" not in missing.stderr
