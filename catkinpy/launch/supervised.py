@@ -12,8 +12,9 @@ import time
 from collections.abc import Iterable
 from dataclasses import dataclass
 from types import FrameType
-from typing import IO, Any, Protocol
+from typing import IO, Any
 
+from catkinpy.launch.console import Console
 from catkinpy.launch.log_files import RunFiles
 from catkinpy.launch.output_pipes import OutputPumps
 from catkinpy.launch.spawn import ProcessSpec, start_process
@@ -21,15 +22,6 @@ from catkinpy.launch.spawn import ProcessSpec, start_process
 PERIOD = 0.05  # seconds between checks of the processes (roslaunch: 0.1)
 KILL_WAIT = 1.0  # how long to wait for SIGKILLed processes to be reaped
 STOP_SIGNALS = (signal.SIGINT, signal.SIGTERM, signal.SIGHUP)
-
-
-class ConsoleLike(Protocol):
-    @property
-    def out(self) -> Any: ...
-    @property
-    def err(self) -> Any: ...
-    @property
-    def log(self) -> list[Any]: ...
 
 
 @dataclass
@@ -50,7 +42,7 @@ class Supervisor:
         self,
         sigint_timeout: float,
         sigterm_timeout: float,
-        console: ConsoleLike,
+        console: Console,
         files: RunFiles | None,
     ) -> None:
         self.sigint_timeout = sigint_timeout
@@ -61,7 +53,6 @@ class Supervisor:
         self.failed = False  # the exit status is 1
         self.errors: list[str] = []  # "Shutdown errors:" lines
         self.stop_requests = 0
-        self.shutting_down = False
         self.procs: list[_Proc] = []
         self.groups: set[int] = set()
         self.pumps = OutputPumps()
@@ -262,7 +253,6 @@ class Supervisor:
             self.pumps.wait(min(PERIOD, left))
 
     def _shutdown(self) -> None:
-        self.shutting_down = True
         # Nodes in reverse order of start, then the param server (roslaunch
         # stops its core processes last); all signalled at once, as
         # roslaunch's killer threads do.

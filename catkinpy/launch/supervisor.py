@@ -18,13 +18,13 @@ from __future__ import annotations
 
 import os
 import sys
-from collections.abc import Callable, Iterator, Mapping
-from dataclasses import dataclass, field
+from collections.abc import Iterator, Mapping
+from dataclasses import dataclass
 from pathlib import Path
-from typing import TextIO
 
 from catkinpy.errors import CatkinpyError, LaunchError
 from catkinpy.fsutil import atomic_write
+from catkinpy.launch.console import Console
 from catkinpy.launch.log_files import RunFiles, create_run_files
 from catkinpy.launch.param_files import global_params_file, node_params_file
 from catkinpy.launch.plan import LaunchPlan, Node
@@ -32,6 +32,8 @@ from catkinpy.launch.rosparam_commands import apply_rosparam_commands
 from catkinpy.launch.spawn import PackageFinder, ProcessSpec, node_spec, param_server_spec
 from catkinpy.launch.summary import summary_text
 from catkinpy.launch.supervised import Supervisor
+
+__all__ = ["Console", "SupervisorOptions", "console_for_cli", "run_plan"]
 
 DEFAULT_SIGINT_TIMEOUT = 2.0
 DEFAULT_SIGTERM_TIMEOUT = 1.0
@@ -47,32 +49,6 @@ class SupervisorOptions:
     bold: bool = False  # roslaunch's bold lines (for a terminal)
     handle_signals: bool = True  # SIGINT/SIGTERM/SIGHUP stop the launch (main thread only)
     find_package: PackageFinder | None = None  # default: workspace/index.py find_package
-
-
-@dataclass
-class Console:
-    """Where the supervisor's lines and the screen nodes' output go: `out`
-    and `err` each take text ending in a newline."""
-
-    out: Callable[[str], object]
-    err: Callable[[str], object]
-    log: list[Callable[[str], object]] = field(default_factory=list)
-
-    @classmethod
-    def streams(cls, out: TextIO, err: TextIO) -> Console:
-        def writer(stream: TextIO) -> Callable[[str], object]:
-            def write(text: str) -> None:
-                # A closed console (`catkinpy launch ... | head`) must not
-                # stop the supervision: the nodes still need stopping.
-                try:
-                    stream.write(text)
-                    stream.flush()
-                except (OSError, ValueError):
-                    pass
-
-            return write
-
-        return cls(writer(out), writer(err))
 
 
 def run_plan(plan: LaunchPlan, options: SupervisorOptions, console: Console) -> int:
