@@ -115,8 +115,8 @@ def run_launch(
 
     for label, value in (("--sigint-timeout", sigint_timeout),
                          ("--sigterm-timeout", sigterm_timeout)):  # fmt: skip
-        if not value > 0:
-            raise UsageError(f"{label} must be a positive number of seconds, not {value}")
+        if not value >= 0:  # 0: escalate at once
+            raise UsageError(f"{label} must be 0 or more seconds, not {value}")
     plan = load_with_warnings(words)
     if screen:
         plan.nodes = [dataclasses.replace(node, output="screen") for node in plan.nodes]

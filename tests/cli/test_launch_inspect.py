@@ -155,10 +155,10 @@ def test_without_an_inspection_option_the_nodes_run(
     assert "all processes on machine have died, roslaunch will exit" in out
 
 
-def test_stop_timeouts_must_be_positive(capsys: pytest.CaptureFixture[str]) -> None:
-    code, _, err = launch(capsys, "tutorial_pkg", "tutorial_2.launch", "--sigterm-timeout", "0")
+def test_stop_timeouts_must_not_be_negative(capsys: pytest.CaptureFixture[str]) -> None:
+    code, _, err = launch(capsys, "tutorial_pkg", "tutorial_2.launch", "--sigterm-timeout", "-1")
     assert code == 2
-    assert "--sigterm-timeout must be a positive number of seconds" in err
+    assert "--sigterm-timeout must be 0 or more seconds" in err
 
 
 def test_learner_workspace_with_bundled_camera_and_image_saver(
