@@ -33,7 +33,7 @@ REPO = Path(__file__).resolve().parent.parent
 if str(REPO) not in sys.path:
     sys.path.insert(0, str(REPO))
 
-from benchmarks.results import Result, baseline_seconds, catkinpy_argv, repeat_count  # noqa: E402
+from benchmarks.results import Result, baseline, catkinpy_argv, repeat_count  # noqa: E402
 from catkinpy.ros.process import node_environment  # noqa: E402
 
 BENCH_DOMAIN = "102"  # outside the tests' domains (1..100) and bench_transport's 101
@@ -299,7 +299,7 @@ def main(argv: Sequence[str]) -> int:
         return 0
     from benchmarks.__main__ import report
 
-    return 0 if report(run(), baseline_seconds()) else 1
+    return 0 if report(run(), baseline()) else 1
 
 
 if __name__ == "__main__":
