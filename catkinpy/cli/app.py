@@ -65,6 +65,7 @@ COMMAND_MODULES: list[str] = [
     "graph_cmd",
     "node_kill_cmd",
     "find_cmds",
+    "tutorial_cmds",
 ]
 
 

@@ -129,7 +129,9 @@ STATIC_CHECKS: dict[str, Callable[[Check, Path], CheckResult]] = {
 
 
 def _not_run(check: Check, reason: str) -> CheckResult:
-    return CheckResult(False, f"{check.kind.replace('_', ' ')} (not checked)", reason)
+    subject = check.args.get("name") or check.args.get("pattern") or ""
+    what = f"{check.kind.replace('_', ' ')} {subject}".strip()
+    return CheckResult(False, f"{what} (not checked)", reason)
 
 
 def _runtime_results(
