@@ -9,6 +9,8 @@ import subprocess
 from pathlib import Path
 
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 from catkinpy.shell_functions import function_names
 from catkinpy.workspace import devel_space
@@ -152,3 +154,28 @@ def test_strict_shell_options(shell: str, setup_name: str, ws: Path) -> None:
     setup = ws / "devel" / setup_name
     script = f'set -eu; unset ROS_PACKAGE_PATH; . "{setup}"; echo "$ROS_PACKAGE_PATH"'
     assert _run(shell, script, ws.parent) == f"{ws}/src\n"
+
+
+_ITEM = st.text(
+    alphabet=st.characters(exclude_characters=":\x00\n", exclude_categories=["Cs"]),
+    max_size=8,
+)
+
+
+@settings(
+    max_examples=40, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture]
+)
+@given(items=st.lists(st.one_of(_ITEM, st.just("SRC")), max_size=6))
+def test_prepend_keeps_other_entries_in_order(items: list[str], ws: Path) -> None:
+    """Whatever ROS_PACKAGE_PATH holds (spaces, quotes, `$`, globs...),
+    sourcing puts src/ first once and keeps the other entries in order."""
+    src = f"{ws}/src"
+    before = ":".join(src if item == "SRC" else item for item in items)
+    env = {"PATH": "/usr/bin:/bin", "ROS_PACKAGE_PATH": before}
+    done = subprocess.run(
+        [_shell("sh"), "-c", f'. "{ws}/devel/setup.sh"; printf "%s" "$ROS_PACKAGE_PATH"'],
+        capture_output=True, env=env,
+    )
+    assert done.returncode == 0, done.stderr
+    kept = [part for part in before.split(":") if part and part != src] if before else []
+    assert done.stdout.decode("utf-8", "surrogateescape") == ":".join([src, *kept])
