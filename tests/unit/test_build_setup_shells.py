@@ -165,15 +165,16 @@ _ITEM = st.text(
 @settings(
     max_examples=40, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture]
 )
+@pytest.mark.parametrize("shell", ["sh", "bash", "zsh"])
 @given(items=st.lists(st.one_of(_ITEM, st.just("SRC")), max_size=6))
-def test_prepend_keeps_other_entries_in_order(items: list[str], ws: Path) -> None:
+def test_prepend_keeps_other_entries_in_order(shell: str, items: list[str], ws: Path) -> None:
     """Whatever ROS_PACKAGE_PATH holds (spaces, quotes, `$`, globs...),
     sourcing puts src/ first once and keeps the other entries in order."""
     src = f"{ws}/src"
     before = ":".join(src if item == "SRC" else item for item in items)
     env = {"PATH": "/usr/bin:/bin", "ROS_PACKAGE_PATH": before}
     done = subprocess.run(
-        [_shell("sh"), "-c", f'. "{ws}/devel/setup.sh"; printf "%s" "$ROS_PACKAGE_PATH"'],
+        [_shell(shell), "-c", f'. "{ws}/devel/setup.sh"; printf "%s" "$ROS_PACKAGE_PATH"'],
         capture_output=True, env=env,
     )
     assert done.returncode == 0, done.stderr
