@@ -172,7 +172,7 @@ def test_sigkill_of_the_launch_leaves_no_node(
 @pytest.mark.ros
 @pytest.mark.timeout(120)
 def test_respawn_global_params_and_required(
-    workspace: Path, procs: ProcessGroup, graph: GraphProbe
+    workspace: Path, procs: ProcessGroup, graph: GraphProbe, ros_env: dict[str, str]
 ) -> None:
     proc, _ = start_launch(procs, workspace, "tutorial_pkg", "extra.launch")
     for name in (*NODES, NODE_FQN):
@@ -192,6 +192,17 @@ def test_respawn_global_params_and_required(
     assert (answer.type, answer.integer_value) == (2, 42)
     assert (robot_name.type, robot_name.string_value) == (4, "rosbot")
     assert (wheels.type, wheels.integer_value) == (2, 4)
+
+    # ... which `catkinpy param` reads and sets by their ROS 1 names.
+    def param(*args: str) -> str:
+        done = subprocess.run([*CATKINPY, "param", *args], cwd=workspace, env=ros_env,
+                              capture_output=True, text=True, timeout=30)  # fmt: skip
+        assert done.returncode == 0, done.stderr
+        return done.stdout
+
+    assert param("get", "/answer") == "42\n"
+    param("set", "/answer", "hello")
+    assert param("get", "/answer") == "hello\n"
 
     # A respawn node killed by hand comes back with a new pid.
     os.kill(first["image_saver-2"], signal.SIGKILL)
