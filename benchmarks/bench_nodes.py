@@ -34,6 +34,7 @@ if str(REPO) not in sys.path:
     sys.path.insert(0, str(REPO))
 
 from benchmarks.results import Result, baseline, catkinpy_argv, repeat_count  # noqa: E402
+from catkinpy.bundled.camera_frames import MOVING_CYCLE  # noqa: E402
 from catkinpy.ros.process import node_environment  # noqa: E402
 
 BENCH_DOMAIN = "102"  # outside the tests' domains (1..100) and bench_transport's 101
@@ -41,6 +42,7 @@ SELF = str(Path(__file__).resolve())
 CAMERA = REPO / "catkinpy" / "bundled" / "astra_launch" / "nodes" / "camera.py"
 TOPIC = "/camera/rgb/image_raw"
 RATE = 30.0
+ROW = 640 * 3  # bytes of an image row, 640 px rgb8
 
 
 def window_seconds() -> float:
@@ -90,7 +92,9 @@ def _median_time(action: object, repeat: int) -> float:
 
 def _role_receiver(seconds: float) -> None:
     """Subscribe like the tutorial's node; after 2 s of warm-up print "window"
-    (the parent samples CPU then) and record `seconds` of frames."""
+    (the parent samples CPU then) and record `seconds` of frames. Each frame
+    of the moving pattern is told apart by its first row (frame k mod 120),
+    so a frame lost between the processes shows as a skipped k."""
     import rclpy
     from rclpy.node import Node
     from rclpy.time import Time
@@ -101,6 +105,7 @@ def _role_receiver(seconds: float) -> None:
     node = Node("bench_receiver")
     latencies: list[float] = []
     stamps: list[float] = []
+    first_rows: list[bytes] = []
     recording = [False]
 
     def receive(message: Image) -> None:
@@ -109,6 +114,7 @@ def _role_receiver(seconds: float) -> None:
             stamp = Time.from_msg(message.header.stamp)
             latencies.append((now - stamp).nanoseconds / 1e6)
             stamps.append(stamp.nanoseconds / 1e9)
+            first_rows.append(bytes(message.data[:ROW]))
 
     node.create_subscription(Image, TOPIC, receive, 10)
     warmup_end = time.monotonic() + 2.0
@@ -119,8 +125,35 @@ def _role_receiver(seconds: float) -> None:
     end = time.monotonic() + seconds
     while time.monotonic() < end:
         rclpy.spin_once(node, timeout_sec=0.05)
-    print(json.dumps({"latency_ms": latencies, "stamps": stamps}), flush=True)
+    lost = frames_skipped(first_rows)
+    print(json.dumps({"latency_ms": latencies, "stamps": stamps, "lost": lost}), flush=True)
     try_shutdown()
+
+
+def frames_skipped(first_rows: Sequence[bytes]) -> int:
+    """How many frames of the moving pattern are missing from a run of
+    received ones, told by their first rows: frame k + 1 follows frame k,
+    anything else means frames were lost on the way."""
+    from catkinpy.bundled.camera_frames import CameraConfig, FrameSource
+
+    source = FrameSource(CameraConfig())
+    rows = [source.frame(k)[:ROW] for k in range(MOVING_CYCLE)]
+    # Two frames of a cycle can share a first row: count from each candidate
+    # start and keep the fewest losses.
+    starts = [k for k in range(MOVING_CYCLE) if first_rows and rows[k] == first_rows[0]]
+    return min((_skipped_from(start, rows, first_rows) for start in starts), default=0)
+
+
+def _skipped_from(k: int, rows: Sequence[bytes], first_rows: Sequence[bytes]) -> int:
+    lost = 0
+    for row in first_rows[1:]:
+        skip = next((d for d in range(1, MOVING_CYCLE + 1) if rows[(k + d) % MOVING_CYCLE] == row),
+                    None)
+        if skip is None:
+            raise RuntimeError("a frame that is not the moving pattern's arrived")
+        lost += skip - 1
+        k = (k + skip) % MOVING_CYCLE
+    return lost
 
 
 def _cpu_seconds(pid: int) -> float:
@@ -157,7 +190,8 @@ def measure_pipeline(seconds: float) -> dict[str, float]:
         )
         quiet = subprocess.DEVNULL
         camera = subprocess.Popen(
-            [sys.executable, str(CAMERA), "--ros-args", "-p", f"rate:={RATE}"],
+            [sys.executable, str(CAMERA), "--ros-args", "-p", f"rate:={RATE}",
+             "-p", "pattern:=moving"],
             env=env, stdout=quiet, stderr=quiet, text=True,
         )
         node = subprocess.Popen(
@@ -183,12 +217,15 @@ def measure_pipeline(seconds: float) -> dict[str, float]:
     latencies, stamps = data["latency_ms"], data["stamps"]
     if len(latencies) < 2:
         raise RuntimeError(f"only {len(latencies)} frames arrived in {seconds:g} s")
+    lost = data["lost"]
+    # Periods the camera's timer skipped (it was late): not losses, but fewer frames.
     period = 1.0 / RATE
     gaps = (b - a for a, b in zip(stamps, stamps[1:], strict=False))
-    lost = sum(max(0, round(gap / period) - 1) for gap in gaps)
+    late = sum(max(0, round(gap / period) - 1) for gap in gaps)
     return {
         "frames": len(latencies),
         "lost": lost,
+        "late": late,
         "median_ms": statistics.median(latencies),
         "p99_ms": _percentile(latencies, 0.99),
         "max_ms": max(latencies),
@@ -265,7 +302,7 @@ def run() -> list[Result]:
     results.append(Result("camera -> node latency, p99", pipe["p99_ms"] / 1000, limit=0.020))
     results.append(Result(
         "frames lost (a count)", float(pipe["lost"]), limit=0.0,
-        note="gaps in the header stamps; shown as seconds by the report",
+        note=f"a count, not ms; camera timer skipped {pipe['late']:.0f} periods (load)",
     ))
     results.append(Result(
         "camera CPU s per s (30 Hz)", pipe["camera_cpu"], limit=0.10,
