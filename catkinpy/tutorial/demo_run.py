@@ -1,0 +1,205 @@
+"""The whole tutorial end to end, through the public CLI, as a learner
+would type it (`make demo`, catkinpy/demo.py prints it).
+
+Everything happens in a fresh temporary HOME with its own ROS_DOMAIN_ID:
+init_workspace, make, create_pkg, then `tutorial apply N --yes` and
+`tutorial check N` for every step, and finally the tutorial's launch file
+with the camera and the image saver, a call of the node's service, and
+Ctrl-C. Lines go to `emit`; the result says whether every part behaved.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import shlex
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+
+Emit = Callable[[str], None]
+COMMAND_TIMEOUT = 90.0
+LAUNCH_SAVE_TIMEOUT = 30.0
+BRIGHTNESS_LINES_SHOWN = 3
+CLEAN_VARS = ("ROS_PACKAGE_PATH", "CATKINPY_WORKSPACES", "CATKINPY_TUTORIAL_DOMAIN_ID")
+
+
+@dataclass
+class DemoResult:
+    ok: bool = True
+    failures: list[str] = field(default_factory=list)
+    seconds: float = 0.0
+
+    def fail(self, what: str) -> None:
+        self.ok = False
+        self.failures.append(what)
+
+
+def demo_environment(home: Path) -> dict[str, str]:
+    from catkinpy.ros.process import node_environment
+    from catkinpy.tutorial.session import free_domain_id
+
+    env = {k: v for k, v in os.environ.items() if k not in CLEAN_VARS}
+    env.update(
+        HOME=str(home),
+        ROS_HOME=str(home / ".ros"),
+        ROS_DOMAIN_ID=str(free_domain_id({})),
+        ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST",
+    )
+    return node_environment(env)
+
+
+class Demo:
+    def __init__(self, home: Path, emit: Emit) -> None:
+        self.home = home
+        self.emit = emit
+        self.env = demo_environment(home)
+        self.workspace = home / "ros_workspace"
+        self.result = DemoResult()
+        self._shown = 0  # launch output lines already shown
+
+    def shown(self, path: Path) -> str:
+        text = str(path)
+        return "~" + text[len(str(self.home)) :] if text.startswith(str(self.home)) else text
+
+    def catkinpy(self, words: Sequence[str], cwd: Path, expect: int = 0) -> str:
+        """Run `catkinpy WORDS` in `cwd`, show it and its output; its output."""
+        self.emit(f"$ catkinpy {shlex.join(words)}")
+        try:
+            done = subprocess.run(
+                [sys.executable, "-m", "catkinpy", *words], cwd=cwd, env=self.env,
+                stdout=subprocess.PIPE, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
+                text=True, timeout=COMMAND_TIMEOUT,
+            )  # fmt: skip
+        except subprocess.TimeoutExpired:
+            self.emit(f"(no answer within {COMMAND_TIMEOUT:.0f} s)")
+            self.result.fail(f"catkinpy {shlex.join(words)}: timed out")
+            return ""
+        output = done.stdout.replace(str(self.home), "~")
+        for line in output.rstrip("\n").splitlines():
+            self.emit(line)
+        if done.returncode != expect:
+            self.result.fail(f"catkinpy {shlex.join(words)}: exit status {done.returncode}")
+        return output
+
+    def cd(self, path: Path) -> Path:
+        self.emit(f"$ cd {self.shown(path)}")
+        return path
+
+    def steps(self) -> None:
+        from catkinpy.tutorial.steps import load_steps
+
+        src = self.workspace / "src"
+        self.emit(f"$ mkdir -p {self.shown(src)}")
+        src.mkdir(parents=True)
+        self.catkinpy(["init_workspace"], self.cd(src))
+        self.catkinpy(["make"], self.cd(self.workspace))
+        for step in load_steps():
+            self.emit("")
+            self.emit(f"# Step {step.number}: {step.title}")
+            if step.number == 2:
+                self.catkinpy(["create_pkg", "tutorial_pkg", "roscpp"], self.cd(src))
+                self.cd(self.workspace)
+            self.catkinpy(["tutorial", "apply", str(step.number), "--yes"], self.workspace)
+            self.catkinpy(["tutorial", "check", str(step.number)], self.workspace)
+
+    def launch(self) -> None:
+        self.emit("")
+        self.emit("# The tutorial's launch file: camera, your node and the image saver")
+        self.catkinpy(["make"], self.workspace)
+        words = ["launch", "tutorial_pkg", "tutorial_2.launch"]
+        self.emit(f"$ catkinpy {shlex.join(words)}")
+        log = self.home / "launch.log"
+        with log.open("wb") as handle:
+            launch = subprocess.Popen(
+                [sys.executable, "-m", "catkinpy", *words], cwd=self.workspace, env=self.env,
+                stdout=handle, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
+                start_new_session=True,
+            )  # fmt: skip
+        try:
+            saved = self._wait_saved(launch)
+            self._show_launch_output(log, partial=True)
+            if not saved:
+                self.result.fail("no image saved while the launch ran")
+            self.emit("(in a second terminal)")
+            answer = self.catkinpy(
+                ["service", "call", "/tutorial_pkg_node/saved_images"], self.workspace
+            )
+            if not re.search(r'message: "?Saved images: [1-9]', answer):
+                self.result.fail("the node's service did not report saved images")
+            self.emit("(Ctrl-C in the launch terminal)")
+        finally:
+            status = self._interrupt(launch)
+        self._show_launch_output(log, partial=False)
+        images = sorted(p.name for p in self.workspace.glob("image*.jpg"))
+        self.emit(f"$ ls {self.shown(self.workspace)}/image*.jpg")
+        self.emit("  ".join(images) or "(none)")
+        if status != 0:
+            self.result.fail(f"catkinpy launch exited with status {status} after Ctrl-C")
+
+    def _wait_saved(self, launch: subprocess.Popen[bytes]) -> bool:
+        deadline = time.monotonic() + LAUNCH_SAVE_TIMEOUT
+        while time.monotonic() < deadline and launch.poll() is None:
+            if any(self.workspace.glob("image*.jpg")):
+                return True
+            time.sleep(0.2)
+        return any(self.workspace.glob("image*.jpg"))
+
+    def _interrupt(self, launch: subprocess.Popen[bytes]) -> int | None:
+        if launch.poll() is None:
+            os.killpg(launch.pid, signal.SIGINT)
+            try:
+                return launch.wait(timeout=15)
+            except subprocess.TimeoutExpired:
+                pass
+        try:
+            os.killpg(launch.pid, signal.SIGKILL)
+        except (ProcessLookupError, PermissionError):
+            pass
+        launch.wait()
+        return launch.returncode
+
+    def _show_launch_output(self, log: Path, partial: bool) -> None:
+        """The launch's output so far (up to its first Brightness lines), or
+        the rest of it, with runs of Brightness lines folded into one line."""
+        text = log.read_text(encoding="utf-8", errors="replace").replace(str(self.home), "~")
+        lines = text.splitlines()
+        if partial:
+            shown, brightness = 0, 0
+            for line in lines:
+                shown += 1
+                brightness += line.startswith("Brightness:")
+                if brightness >= BRIGHTNESS_LINES_SHOWN:
+                    break
+            self._shown = shown
+            lines = lines[:shown]
+        else:
+            lines = lines[self._shown :]
+        folded = 0
+        for line in lines:
+            if line.startswith("Brightness:") and not partial:
+                folded += 1
+                continue
+            if folded:
+                self.emit(f"... ({folded} more Brightness lines)")
+                folded = 0
+            self.emit(line)
+        if folded:
+            self.emit(f"... ({folded} more Brightness lines)")
+
+
+def run_demo(emit: Emit, home: Path | None = None) -> DemoResult:
+    """Run the whole tutorial in a temporary HOME (or `home`)."""
+    started = time.monotonic()
+    with tempfile.TemporaryDirectory(prefix="catkinpy-demo-") as folder:
+        demo = Demo(Path(home or folder), emit)
+        emit(f"(a fresh HOME: {demo.home}, ROS_DOMAIN_ID={demo.env['ROS_DOMAIN_ID']})")
+        demo.steps()
+        demo.launch()
+    demo.result.seconds = time.monotonic() - started
+    return demo.result
