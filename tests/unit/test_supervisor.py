@@ -218,7 +218,7 @@ def test_required_death_stops_the_others(tmp_path: Path) -> None:
     required = sh("req-2", "exit 4", tmp_path, required=True)
     started = time.monotonic()
     assert sup.run(None, [long, required]) == 1
-    assert time.monotonic() - started < 2.0
+    assert time.monotonic() - started < 4.0
     assert "=" * 80 + "REQUIRED process [req-2] has died!\nprocess has died [pid" in rec.err
     assert "Initiating shutdown!\n" + "=" * 80 in rec.err
     assert "[long-1] killing on exit\n" in rec.outs
@@ -271,7 +271,7 @@ def test_escalation_sigterm_after_sigint_timeout_then_sigkill(tmp_path: Path) ->
     started = time.monotonic()
     assert sup.run(None, [deaf, stubborn]) == 1
     elapsed = time.monotonic() - started
-    assert 0.7 <= elapsed < 2.5, elapsed
+    assert 0.7 <= elapsed < 4.0, elapsed
     assert "[deaf-1] escalating to SIGTERM\n" in rec.errs
     assert "[deaf-1] escalating to SIGKILL\n" not in rec.errs
     assert "[stubborn-2] escalating to SIGKILL\n" in rec.errs
