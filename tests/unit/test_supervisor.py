@@ -301,6 +301,7 @@ NODE_SCRIPT = """#!/bin/sh
 echo "args: $*"
 echo "cwd: $(pwd)"
 echo "env: $NODE_VAR"
+echo "prefix: $PREFIXED"
 while [ $# -gt 0 ]; do
   if [ "$1" = "--params-file" ]; then cat "$2"; fi
   shift
@@ -328,7 +329,8 @@ def test_run_plan_command_line_params_file_env_and_cwd(tmp_path: Path) -> None:
         "src/fake/launch/t.launch": """<launch>
   <param name="/global" value="1"/>
   <group ns="grp">
-    <node pkg="fake" type="show" name="shown" output="screen" cwd="node" args="extra">
+    <node pkg="fake" type="show" name="shown" output="screen" cwd="node" args="extra"
+          launch-prefix="env PREFIXED='by launch-prefix'">
       <param name="rate" value="30"/>
       <env name="NODE_VAR" value="set"/>
       <remap from="in" to="/camera/rgb/image_raw"/>
@@ -356,6 +358,7 @@ def test_run_plan_command_line_params_file_env_and_cwd(tmp_path: Path) -> None:
     ) in rec.outs
     assert f"cwd: {ws}/src/fake/scripts\n" in rec.outs
     assert "env: set\n" in rec.outs
+    assert "prefix: by launch-prefix\n" in rec.outs
     assert "/grp/shown:\n" in rec.outs and "    rate: 30\n" in rec.outs
     assert "[grp/shown-1] process has finished cleanly\n" in rec.outs
     # The param server outlives the nodes only until the launch ends.
