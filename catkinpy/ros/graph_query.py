@@ -11,12 +11,16 @@ from catkinpy.ros.graph import Graph
 def query_endpoints(graph: Graph) -> Endpoints:
     """What each visible node (hidden ones and this CLI's own excluded)
     publishes, subscribes and serves, with ROS 1 type names."""
+    from catkinpy.ros.param_server import NODE_FQN
+
     snapshot = graph.settle()
     publishes: dict[str, list[str]] = {}
     subscribes: dict[str, list[str]] = {}
     serves: dict[str, list[str]] = {}
     types: dict[str, str] = {}
     for node in snapshot.nodes:
+        if node == NODE_FQN:
+            continue
         found = graph.node_interfaces(node)
         publishes[node] = sorted(found.publications)
         subscribes[node] = sorted(found.subscriptions)

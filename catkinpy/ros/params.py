@@ -25,66 +25,28 @@ from catkinpy.ros.param_names import (
     ros1_name,
     split_name,
 )
+from catkinpy.ros.param_values import fit_to_declared, to_python
 
 CALL_TIMEOUT = 3.0
 NODE_WAIT = 2.5
 # Asking many nodes at once: one that does not answer by then is skipped.
 BULK_TIMEOUT = 1.5
 
-# ParameterType numbers -> (what to call the type, an example value).
-TYPE_NAMES = {
-    1: ("bool", "true"),
-    2: ("integer", "30"),
-    3: ("double", "1.5"),
-    4: ("string", "hello"),
-    5: ("byte array", "[1, 2]"),
-    6: ("bool array", "[true, false]"),
-    7: ("integer array", "[1, 2]"),
-    8: ("double array", "[1.0, 2.5]"),
-    9: ("string array", "[a, b]"),
-}
-
-
-def _type_name(code: int) -> str:
-    return TYPE_NAMES.get(code, ("unset", ""))[0]
-
-
 def _close(word: str, candidates: Iterable[str]) -> str | None:
     close = difflib.get_close_matches(word, sorted(set(candidates)), n=3, cutoff=0.5)
     return f"did you mean {', '.join(close)}?" if close else None
 
 
-def param_server_node() -> str | None:
-    """The fully qualified name of the node that holds a launch's global
-    parameters (catkinpy.ros.param_server), if that module says."""
-    try:
-        from catkinpy.ros import param_server
-    except ImportError:
-        return None
-    name = getattr(param_server, "NODE_NAME", None) or getattr(param_server, "FQN", None)
-    return normalize(name) if isinstance(name, str) else None
+def param_server_node() -> str:
+    """The node that holds a launch's global parameters (param_server.py)."""
+    from catkinpy.ros.param_server import NODE_FQN
+
+    return NODE_FQN
 
 
-def to_python(value_msg: Any) -> Any:
-    """A ParameterValue as plain YAML-able Python (arrays as lists)."""
-    from rclpy.parameter import parameter_value_to_python
-
-    value = parameter_value_to_python(value_msg)
-    if isinstance(value, bytes | bytearray):
-        return list(value)
-    if not isinstance(value, str | bool | int | float) and value is not None:
-        return [v for v in value]
-    return value
-
-
-def _value_code(value: Any) -> int:
-    """The ParameterType a Python value would be sent as; 0 when none fits."""
-    from rclpy.parameter import Parameter
-
-    try:
-        return int(Parameter.Type.from_parameter_value(value).value)  # type: ignore[no-untyped-call]
-    except TypeError:
-        return 0
+# Parameters every rclpy node declares for itself: on the parameter server
+# they are not the launch's global parameters, so listings leave them out.
+SERVER_OWN = frozenset({"use_sim_time", "start_type_description_service"})
 
 
 class ParamClient:
@@ -99,10 +61,10 @@ class ParamClient:
 
     def _take(self, snapshot: Snapshot) -> None:
         self.services = snapshot.services
-        self.server = param_server_node()
-        if self.server is not None and f"{self.server}/get_parameters" not in self.services:
+        self.server: str | None = param_server_node()
+        if f"{self.server}/get_parameters" not in self.services:
             self.server = None
-        self.nodes = [n for n in snapshot.nodes if n != self.server]
+        self.nodes = [n for n in snapshot.nodes if n != param_server_node()]
 
     def _wait_for_owner(self, name: str) -> ParamTarget | None:
         """The owner of `name`, waiting up to NODE_WAIT for it to be
@@ -202,13 +164,19 @@ class ParamClient:
             if r is not None
         }
 
+    def _owned(self, node: str) -> list[str] | None:
+        names = self.names_of([node]).get(node)
+        if names is not None and node == self.server:
+            names = [n for n in names if n not in SERVER_OWN]
+        return names
+
     def all_names(self) -> list[str]:
         """Every parameter as a ROS 1 name (`/node/param`, globals `/foo`), sorted."""
         owners = self.nodes + ([self.server] if self.server else [])
         names: list[str] = []
         for node, params in self.names_of(owners).items():
             base = "/" if node == self.server else node
-            names += [ros1_name(base, p) for p in params]
+            names += [ros1_name(base, p) for p in params if base != "/" or p not in SERVER_OWN]
         return sorted(names)
 
     def resolve(self, name: str) -> ParamTarget:
@@ -242,7 +210,7 @@ class ParamClient:
         if full == "/" or (split_name(full, self.nodes) is None and nodes_under(full, self.nodes)):
             return self.tree(full)
         target = self.resolve(full)
-        names = self.names_of([target.node]).get(target.node)
+        names = self._owned(target.node)
         if names is None:
             raise RosError(f"node [{target.node}] serves no parameters")
         inside = [p for p in names if matches_prefix(p, target.param)]
@@ -261,7 +229,10 @@ class ParamClient:
             return result if isinstance(result, dict) else {target.param: result}
         nodes = nodes_under(full, self.nodes)
         owners = nodes + ([self.server] if self.server and full == "/" else [])
-        names = self.names_of(owners)
+        names = {
+            n: [p for p in params if n != self.server or p not in SERVER_OWN]
+            for n, params in self.names_of(owners).items()
+        }
         values = self.values_of(names)
         flat: dict[str, Any] = {}
         for node, params in values.items():
@@ -274,11 +245,12 @@ class ParamClient:
         return dict(nest(flat, prefix)) if prefix else dict(nest(flat))
 
     def _unknown(self, target: ParamTarget, names: list[str]) -> RosError:
-        wanted = target.ros1_name
-        known = [ros1_name(target.node, p) for p in names]
+        base = "/" if target.node == self.server else target.node
+        wanted = ros1_name(base, target.param)
+        known = [ros1_name(base, p) for p in names]
         return RosError(
             f"parameter [{wanted}] is not set",
-            hint=_close(wanted, known) or f"list them: catkinpy param list {target.node}",
+            hint=_close(wanted, known) or f"list them: catkinpy param list {base}",
         )
 
     # ------------------------------------------------------------ writing
@@ -315,7 +287,7 @@ class ParamClient:
         descriptors = self._descriptors(node, known) if known else {}
         messages = []
         for param, raw in params.items():
-            value, code = self._typed(node, param, raw, descriptors.get(param))
+            value, code = fit_to_declared(ros1_name(node, param), raw, descriptors.get(param))
             typed = Parameter(param, Parameter.Type(code), value)  # type: ignore[no-untyped-call]
             messages.append(typed.to_parameter_msg())  # type: ignore[no-untyped-call]
         (reply,) = self._calls(
@@ -332,35 +304,8 @@ class ParamClient:
                     "it declares)",
                     hint=error.hint,
                 )
-            raise RosError(f"cannot set [{target.ros1_name}]: {result.reason}")
-
-    def _typed(self, node: str, param: str, value: Any, descriptor: Any) -> tuple[Any, int]:
-        """`value` made to fit the declared type where that loses nothing
-        (30 for a double is 30.0); RosError naming the wanted type otherwise."""
-        got = _value_code(value)
-        name = ros1_name(node, param)
-        if got == 0 and not (isinstance(value, list) and not value):
-            raise RosError(
-                f"cannot set [{name}] to {value!r}: a parameter holds a bool, integer, "
-                "double, string or a list of one of them",
-                hint="give a YAML scalar or a list of one type, e.g. [1, 2, 3]",
-            )
-        wanted = 0 if descriptor is None else int(descriptor.type)
-        if got and (descriptor is None or descriptor.dynamic_typing or wanted in (0, got)):
-            return value, got
-        if wanted == 3 and got == 2:
-            return float(value), wanted
-        if wanted == 8 and got == 7:
-            return [float(v) for v in value], wanted
-        if isinstance(value, list) and not value:
-            # An empty list has no element type: take the declared one (strings otherwise).
-            return (b"" if wanted == 5 else []), (wanted if wanted in (5, 6, 7, 8, 9) else 9)
-        label, example = TYPE_NAMES.get(wanted, ("?", ""))
-        got_label = _type_name(got) if got else "an empty list"
-        raise RosError(
-            f"parameter [{name}] is a {label}; {value!r} is a {got_label}",
-            hint=f"give a {label}, e.g. catkinpy param set {name} {example}",
-        )
+            base = "/" if node == self.server else node
+            raise RosError(f"cannot set [{ros1_name(base, param)}]: {result.reason}")
 
     def delete(self, name: str) -> None:
         """Undeclare a parameter (nodes refuse for statically typed ones)."""
@@ -368,7 +313,7 @@ class ParamClient:
         from rcl_interfaces.srv import SetParameters
 
         target = self.resolve(name)
-        names = self.names_of([target.node]).get(target.node, [])
+        names = self._owned(target.node) or []
         if target.param not in names:
             raise self._unknown(target, names)
         unset = ParameterMsg(name=target.param)  # value type 0: PARAMETER_NOT_SET

@@ -3,6 +3,7 @@ with the bundled camera, and the statically typed test talker."""
 
 from __future__ import annotations
 
+import sys
 from pathlib import Path
 
 import pytest
@@ -168,3 +169,33 @@ def test_delete_undeclares_dynamic_parameters_only(
     dynamic = catkinpy(ros_env, "param", "delete", PRINT)
     assert (dynamic.code, dynamic.err) == (0, "")
     assert PRINT not in catkinpy(ros_env, "param", "list").out.splitlines()
+
+
+def test_global_parameters_live_on_the_launch_parameter_server(
+    procs: ProcessGroup, graph: GraphProbe, ros_env: dict[str, str], tmp_path: Path, talker: Proc
+) -> None:
+    params = tmp_path / "globals.yaml"
+    params.write_text(
+        "/catkinpy_param_server:\n  ros__parameters:\n"
+        "    use_gazebo: false\n    robot:\n      name: rosbot\n"
+    )
+    procs.start([sys.executable, "-m", "catkinpy.ros.param_server", "--params-file", str(params)])
+    wait_in_graph(graph, "/catkinpy_param_server")
+
+    listed = catkinpy(ros_env, "param", "list")
+    names = listed.out.splitlines()
+    assert {"/use_gazebo", "/robot/name", "/talker/rate"} <= set(names)
+    assert "/use_sim_time" not in names  # the server's own, not the launch's
+    assert not any(n.startswith("/catkinpy_param_server") for n in names)
+
+    assert catkinpy(ros_env, "param", "get", "/robot/name").out == "rosbot\n"
+    assert catkinpy(ros_env, "param", "get", "/robot").out == "name: rosbot\n"
+    assert catkinpy(ros_env, "param", "set", "/use_gazebo", "true").code == 0
+    assert catkinpy(ros_env, "param", "get", "/use_gazebo").out == "true\n"
+    assert catkinpy(ros_env, "param", "set", "/new/value", "3").code == 0  # as on a master
+    assert yaml.safe_load(catkinpy(ros_env, "param", "dump").out)["new"] == {"value": 3}
+
+    assert catkinpy(ros_env, "param", "delete", "/new/value").code == 0
+    missing = catkinpy(ros_env, "param", "get", "/new/value")
+    assert missing.code == 1
+    assert "parameter [/new/value] is not set" in missing.err
