@@ -49,7 +49,7 @@ class Supervisor:
         self.sigterm_timeout = sigterm_timeout
         self.console = console
         self.files = files
-        self.bold = False
+        self.bold = False  # roslaunch's bold and red lines (a terminal)
         self.failed = False  # the exit status is 1
         self.errors: list[str] = []  # "Shutdown errors:" lines
         self.stop_requests = 0
@@ -67,7 +67,7 @@ class Supervisor:
 
     def err(self, text: str) -> None:
         line = text + "\n"
-        self.console.err(line)
+        self.console.err(f"\033[31m{text}\033[0m\n" if self.bold else line)  # roslaunch's red
         for log in self.console.log:
             log(line)
 
@@ -162,7 +162,7 @@ class Supervisor:
         self.out(f"process[{spec.name}]: started with pid [{proc.popen.pid}]", bold=True)
         if proc.runs == 1:
             for note in spec.notes:
-                self.out(note)
+                self.out(note, bold=True)
             if spec.output != "screen" and self.files is not None and not spec.core:
                 self.out(f"[{spec.name}] output in {self.files.log_pattern(spec.name)}")
         return 1
