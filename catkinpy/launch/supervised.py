@@ -9,7 +9,7 @@ import os
 import signal
 import subprocess
 import time
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 from types import FrameType
 from typing import IO, Any
@@ -50,6 +50,9 @@ class Supervisor:
         self.console = console
         self.files = files
         self.bold = False  # roslaunch's bold and red lines (a terminal)
+        # Polled while supervising: True stops the launch (for callers
+        # running it without signals, e.g. from another thread).
+        self.should_stop: Callable[[], bool] | None = None
         self.failed = False  # the exit status is 1
         self.errors: list[str] = []  # "Shutdown errors:" lines
         self.stop_requests = 0
@@ -175,6 +178,9 @@ class Supervisor:
                 return
         while not self.stop_requests:
             self.pumps.wait(PERIOD)
+            if self.should_stop is not None and self.should_stop():
+                self.request_stop()
+                return
             now = time.monotonic()
             for proc in list(self.procs):
                 if proc.popen is not None and proc.popen.poll() is not None:

@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import os
 import sys
-from collections.abc import Iterator, Mapping
+from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -49,6 +49,8 @@ class SupervisorOptions:
     bold: bool = False  # roslaunch's bold lines (for a terminal)
     handle_signals: bool = True  # SIGINT/SIGTERM/SIGHUP stop the launch (main thread only)
     find_package: PackageFinder | None = None  # default: workspace/index.py find_package
+    # Polled every 50 ms; returning True stops the launch as Ctrl-C does.
+    should_stop: Callable[[], bool] | None = None
 
 
 def run_plan(plan: LaunchPlan, options: SupervisorOptions, console: Console) -> int:
@@ -85,6 +87,7 @@ def _run(
 ) -> int:
     supervisor = Supervisor(options.sigint_timeout, options.sigterm_timeout, console, files)
     supervisor.bold = options.bold
+    supervisor.should_stop = options.should_stop
     supervisor.out(f"... logging to {files.supervisor_log}")
     supervisor.out("Press Ctrl-C to interrupt")
     supervisor.out(summary_text(plan))

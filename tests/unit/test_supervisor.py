@@ -440,3 +440,14 @@ def test_nodes_die_with_a_sigkilled_supervisor(tmp_path: Path) -> None:
     finally:
         parent.kill()
         parent.wait()
+
+
+def test_should_stop_ends_a_launch_run_without_signals(tmp_path: Path) -> None:
+    rec = Recorder()
+    sup = supervisor(rec, tmp_path)
+    ready: list[str] = []
+    rec.on_out.append((r"^ready", lambda: ready.append("yes")))
+    sup.should_stop = lambda: bool(ready)
+    spec = sh("sleeper-1", "echo ready; exec sleep 30", tmp_path, output="screen")
+    assert sup.run(None, [spec], handle_signals=False) == 0
+    assert "[sleeper-1] killing on exit\n" in rec.outs
