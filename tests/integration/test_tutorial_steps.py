@@ -1,0 +1,131 @@
+"""Every tutorial step's checks against real processes: the reference files
+pass, and a learner's typical mistake in each step gets a ✗ with the hint
+that names it."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from pathlib import Path
+
+import pytest
+
+from catkinpy.tutorial.apply import apply_step
+from catkinpy.tutorial.checks import run_checks
+from catkinpy.tutorial.result import CheckResult
+from catkinpy.tutorial.steps import NODE_FILE, Step, find_step, load_steps
+
+STEPS = load_steps()
+
+
+def workspace_at(step: Step, home: Path) -> Path:
+    """A workspace holding the reference files of steps 1..`step`."""
+    workspace = home / "ros_workspace"
+    for earlier in STEPS:
+        if earlier.number <= step.number:
+            apply_step(earlier, STEPS, workspace, lambda change: True)
+    return workspace
+
+
+def check_env(ros_env: dict[str, str]) -> dict[str, str]:
+    return {**ros_env, "CATKINPY_TUTORIAL_DOMAIN_ID": ros_env["ROS_DOMAIN_ID"]}
+
+
+def report(results: list[CheckResult]) -> str:
+    return "\n".join(f"{'✓' if r.ok else '✗'} {r.label} | {r.hint}" for r in results)
+
+
+@pytest.mark.ros
+@pytest.mark.timeout(60)
+@pytest.mark.parametrize("step_id", [step.id for step in STEPS])
+def test_reference_files_pass(step_id: str, home: Path, ros_env: dict[str, str]) -> None:
+    step = find_step(step_id, STEPS)
+    workspace = workspace_at(step, home)
+    results = run_checks(step, workspace, check_env(ros_env))
+    assert len(results) == len(step.spec.checks)
+    assert all(result.ok for result in results), report(results)
+
+
+def _edit_node(workspace: Path, old: str, new: str) -> None:
+    path = workspace / "src" / "tutorial_pkg" / NODE_FILE
+    text = path.read_text(encoding="utf-8")
+    assert old in text, f"the reference node no longer holds {old!r}"
+    path.write_text(text.replace(old, new), encoding="utf-8")
+
+
+def _recomment(workspace: Path) -> None:
+    cmake = workspace / "src" / "tutorial_pkg" / "CMakeLists.txt"
+    text = cmake.read_text(encoding="utf-8")
+    line = "add_executable(${PROJECT_NAME}_node src/tutorial_pkg_node.py)"
+    cmake.write_text(text.replace(line, "# " + line), encoding="utf-8")
+
+
+SERVICE_BLOCK = (
+    "        self.saved_images_service = self.create_service(\n"
+    '            Trigger, "~/saved_images", self.saved_images_callback\n'
+    "        )\n"
+)
+BROKEN: dict[str, tuple[str, Callable[[Path], None], str, str]] = {
+    # step: (what the learner did, the edit, the failing check's label part, hint part)
+    "add_executable still commented": (
+        "03_first_node", _recomment, "declares the executable", "still commented"
+    ),
+    "typo in the subscribed topic": (
+        "04_subscribe",
+        lambda ws: _edit_node(ws, '"/camera/rgb/image_raw", self.image', '"/camera/rgb/image_rw", '
+                              "self.image"),
+        "subscribes to /camera/rgb/image_raw",
+        "/camera/rgb/image_rw: a typo?",
+    ),
+    "parameter never read": (
+        "05_param",
+        lambda ws: _edit_node(
+            ws, 'if not bool(self.get_parameter("print_brightness").value):\n            return\n',
+            "",
+        ),
+        "prints no",
+        "print only when",
+    ),
+    "wrong message type": (
+        "06_publish",
+        lambda ws: _edit_node(ws, "UInt8", "Int32"),
+        "/example_node/brightness publishes std_msgs/msg/UInt8",
+        "carries std_msgs/msg/Int32, not std_msgs/msg/UInt8",
+    ),
+    "typo in the topic name": (
+        "06_publish",
+        lambda ws: _edit_node(ws, '"~/brightness"', '"~/brigthness"'),
+        "/example_node/brightness publishes",
+        "there is /example_node/brigthness: a typo in the topic name?",
+    ),
+    "client of the wrong service": (
+        "07_service_client",
+        lambda ws: _edit_node(ws, '"/image_saver/save"', '"/image_saver/sav"'),
+        "image_saver saved",
+        "no client of /image_saver/save",
+    ),
+    "service never created": (
+        "08_service_server",
+        lambda ws: _edit_node(ws, SERVICE_BLOCK, ""),
+        "/example_node/saved_images (std_srvs/srv/Trigger) answers",
+        "no service /example_node/saved_images",
+    ),
+}
+
+
+@pytest.mark.ros
+@pytest.mark.timeout(60)
+@pytest.mark.parametrize("mistake", list(BROKEN))
+def test_broken_learner_file_gets_its_hint(
+    mistake: str, home: Path, ros_env: dict[str, str]
+) -> None:
+    step_id, edit, label_part, hint_part = BROKEN[mistake]
+    step = find_step(step_id, STEPS)
+    workspace = workspace_at(step, home)
+    edit(workspace)
+    results = run_checks(step, workspace, check_env(ros_env))
+    failing = [result for result in results if label_part in result.label]
+    assert failing, report(results)
+    assert not failing[0].ok, report(results)
+    assert hint_part in (failing[0].hint or ""), report(results)
+    # The rest of the step is still judged (only what depends on the mistake fails).
+    assert any(result.ok for result in results), report(results)
