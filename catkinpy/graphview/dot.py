@@ -32,7 +32,8 @@ def to_dot(model: GraphModel, title: str = "ROS graph") -> str:
         tooltip = f"{v.label} [{v.type_name}]" if v.type_name else v.label
         lines.append(
             f"  {_quoted(v.id)} [label={_quoted(v.label)}, shape={shape}{style}, "
-            f'color="{stroke}", fillcolor="{fill}", tooltip={_quoted(tooltip)}];'
+            f'color="{stroke}", fillcolor="{fill}", tooltip={_quoted(tooltip)}, '
+            f'class="ros-{v.kind}"];'
         )
     for u, w in model.edges:
         label = model.edge_labels.get((u, w))

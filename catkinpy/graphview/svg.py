@@ -1,8 +1,9 @@
 """A Layout drawn as SVG by hand, and the self-contained HTML page around it.
 
-The element structure follows Graphviz's SVG (`<g class="node">` with a
-`<title>` holding the name, `<g class="edge">` titled `a->b`), so a
-picture made by `dot -Tsvg` and one made here read the same way.
+The element structure follows Graphviz's SVG (`<g class="node ros-topic">`
+with a `<title>` holding the vertex id, `<g class="edge">` titled `a->b`;
+dot.py gives Graphviz the same `ros-*` classes), so a picture made by
+`dot -Tsvg` and one made here read the same way.
 """
 
 from __future__ import annotations
@@ -45,7 +46,7 @@ def _vertex(box: Box) -> str:
     v = box.vertex
     tooltip = f"{v.label} [{v.type_name}]" if v.type_name else v.label
     return (
-        f'<g class="{v.kind}" id="{_attr(v.kind + ":" + v.label)}">'
+        f'<g class="node ros-{v.kind}" id="{_attr(v.kind + ":" + v.label)}">'
         f"<title>{escape(v.id)}</title><desc>{escape(tooltip)}</desc>"
         f"{_shape(box)}"
         f'<text x="{_f(box.x)}" y="{_f(box.y + FONT_SIZE * 0.35)}" text-anchor="middle">'

@@ -9,16 +9,15 @@ import sys
 from pathlib import Path
 
 import pytest
-from lxml import etree
 
 from tests.support.bundled import TOPIC, camera_argv, render_stage, saver_argv, stage_argv
 from tests.support.graph import GraphProbe
 from tests.support.inspect_graph import catkinpy, wait_in_graph
 from tests.support.procs import ProcessGroup
+from tests.unit.test_graph_layout import svg_groups
 
 pytestmark = [pytest.mark.ros, pytest.mark.timeout(120)]
 
-SVG = "{http://www.w3.org/2000/svg}"
 NODE = "/tutorial_pkg_node"
 BRIGHTNESS = f"{NODE}/brightness"
 
@@ -37,16 +36,6 @@ def tutorial_system(
     )
     # Graphviz may or may not be installed here; the built-in layout must not need it.
     return {**ros_env, "PATH": os.path.dirname(sys.executable)}
-
-
-def _groups(svg: bytes) -> dict[str, list[str]]:
-    root = etree.fromstring(svg)
-    groups: dict[str, list[str]] = {}
-    for g in root.iter(f"{SVG}g"):
-        kind = g.get("class")
-        if kind:
-            groups.setdefault(kind, []).append(g.findtext(f"{SVG}title") or "")
-    return groups
 
 
 def test_text_view_reads_like_the_tutorial(
@@ -70,7 +59,7 @@ def test_svg_without_graphviz_has_the_tutorial_edges(
     assert result.code == 0, result.err
     assert result.out.startswith(f"Wrote {out} (")
     assert "built-in layout" in result.out
-    groups = _groups(out.read_bytes())
+    groups = svg_groups(out.read_bytes())
     assert {"/camera", "/image_saver", NODE} <= set(groups["node"])
     assert {TOPIC, BRIGHTNESS} <= set(groups["topic"])
     assert {
@@ -88,7 +77,7 @@ def test_services_and_all_topics_on_request(
 ) -> None:
     out = tmp_path / "all.svg"
     assert catkinpy(tutorial_system, "graph", "--services", "--all", "-o", str(out)).code == 0
-    groups = _groups(out.read_bytes())
+    groups = svg_groups(out.read_bytes())
     assert {"/rosout", "/parameter_events"} <= set(groups["topic"])
     assert {"/image_saver/save", f"{NODE}/saved_images"} <= set(groups["service"])
     assert f"{NODE}->{NODE}/saved_images" in groups["edge"]

@@ -11,7 +11,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from lxml import etree
 
-from catkinpy.graphview.dot import to_dot
+from catkinpy.graphview.dot import dot_program, to_dot
 from catkinpy.graphview.layout import Layout, layout
 from catkinpy.graphview.model import Endpoints, GraphModel, Vertex, build_model
 from catkinpy.graphview.png import render_png
@@ -176,17 +176,29 @@ def _svg_tree(svg: str) -> etree._Element:
     return etree.fromstring(svg.encode())
 
 
-def test_svg_holds_every_vertex_and_edge() -> None:
-    model = build_model(TUTORIAL, services=True)
-    root = _svg_tree(render_svg(layout(model)))
+def svg_groups(svg: bytes) -> dict[str, list[str]]:
+    """Titles of the SVG's vertices by kind (node, topic, service) and of its
+    edges (`a->b`), read the same way from Graphviz's SVG and the built-in one."""
+    root = etree.fromstring(svg)
     groups: dict[str, list[str]] = {}
     for g in root.iter(f"{SVG}g"):
-        kind = g.get("class")
+        classes = (g.get("class") or "").split()
+        kinds = [c[4:] for c in classes if c.startswith("ros-")]
+        kind = kinds[0] if kinds else ("edge" if "edge" in classes else "")
         if kind:
             groups.setdefault(kind, []).append(g.findtext(f"{SVG}title") or "")
+    return groups
+
+
+def test_svg_holds_every_vertex_and_edge() -> None:
+    model = build_model(TUTORIAL, services=True)
+    svg = render_svg(layout(model))
+    groups = svg_groups(svg.encode())
+    root = _svg_tree(svg)
     assert sorted(groups["node"]) == ["/camera", "/image_saver", "/tutorial_pkg_node"]
     assert sorted(groups["topic"]) == [IMAGE, BRIGHTNESS]
     assert sorted(groups["service"]) == ["/image_saver/save", "/tutorial_pkg_node/saved_images"]
+    assert sorted(groups["edge"]) == sorted(f"{u}->{v}" for u, v in model.edges)
     assert f"/camera->{IMAGE}" in groups["edge"]
     assert f"{IMAGE}->/tutorial_pkg_node" in groups["edge"]
     assert f"{IMAGE}->/image_saver" in groups["edge"]
@@ -194,6 +206,20 @@ def test_svg_holds_every_vertex_and_edge() -> None:
     assert len(list(root.iter(f"{SVG}ellipse"))) == 3
     strokes = [p for p in root.iter(f"{SVG}path") if p.get("stroke")]
     assert strokes and all(p.get("marker-end") == "url(#arrow)" for p in strokes)
+
+
+@pytest.mark.skipif(dot_program() is None, reason="Graphviz `dot` is not installed")
+def test_graphviz_svg_reads_like_the_built_in_one() -> None:
+    model = build_model(TUTORIAL, services=True)
+    ours = svg_groups(render_file(model, ".svg", use_dot=False)[0])
+    data, how = render_file(model, ".svg")
+    assert how.startswith("laid out by ")
+    theirs = svg_groups(data)
+    assert {k: sorted(v) for k, v in theirs.items() if k != "graph"} == {
+        k: sorted(v) for k, v in ours.items()
+    }
+    png, _how = render_file(model, ".png")
+    assert png.startswith(b"\x89PNG")
 
 
 def test_svg_escapes_labels() -> None:
