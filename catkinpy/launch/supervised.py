@@ -11,17 +11,16 @@ import subprocess
 import time
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass
-from types import FrameType
-from typing import IO, Any
+from typing import IO
 
 from catkinpy.launch.console import Console
 from catkinpy.launch.log_files import RunFiles
 from catkinpy.launch.output_pipes import OutputPumps
 from catkinpy.launch.spawn import ProcessSpec, start_process
+from catkinpy.launch.stop_signals import stop_signals
 
 PERIOD = 0.05  # seconds between checks of the processes (roslaunch: 0.1)
 KILL_WAIT = 1.0  # how long to wait for SIGKILLed processes to be reaped
-STOP_SIGNALS = (signal.SIGINT, signal.SIGTERM, signal.SIGHUP)
 
 
 @dataclass
@@ -92,37 +91,22 @@ class Supervisor:
     ) -> int:
         """Start `core` (if any) then `nodes`, supervise until the launch
         ends; returns the exit status."""
-        previous = self._install_handlers() if handle_signals else {}
-        try:
-            if core is not None:
-                self._launch(_Proc(core))
-            started = 0
-            for spec in nodes:
-                if self.stop_requests:
-                    break
-                started += self._launch(_Proc(spec))
-            if not self.stop_requests:
-                self._monitor(started, has_core=core is not None)
-            self._shutdown()
-        finally:
-            self._kill_leftovers()
-            self.pumps.close_all()
-            for sig, handler in previous.items():
-                signal.signal(sig, handler)
+        with stop_signals(self.request_stop, handle_signals):
+            try:
+                if core is not None:
+                    self._launch(_Proc(core))
+                started = 0
+                for spec in nodes:
+                    if self.stop_requests:
+                        break
+                    started += self._launch(_Proc(spec))
+                if not self.stop_requests:
+                    self._monitor(started, has_core=core is not None)
+                self._shutdown()
+            finally:
+                self._kill_leftovers()
+                self.pumps.close_all()
         return 1 if self.failed else 0
-
-    def _install_handlers(self) -> dict[int, Any]:
-        previous: dict[int, Any] = {}
-
-        def handler(signum: int, frame: FrameType | None) -> None:
-            self.request_stop()
-
-        try:
-            for sig in STOP_SIGNALS:
-                previous[sig] = signal.signal(sig, handler)
-        except ValueError:  # not the main thread: the caller stops us
-            pass
-        return previous
 
     def _launch(self, proc: _Proc) -> int:
         """Start (or restart) `proc`; 1 if it runs."""
@@ -307,8 +291,6 @@ class Supervisor:
     def _kill_leftovers(self) -> None:
         """SIGKILL what is left in any group we started (a node's own
         children, or everything if the loop failed), then reap."""
-        import os
-
         for group in self.groups:
             try:
                 os.killpg(group, signal.SIGKILL)
