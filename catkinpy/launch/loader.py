@@ -263,7 +263,7 @@ class _Loader:
         check_attributes(element, attrs, self.warner(scope))
         name = self.required(element, "name", scope)
         address = self.required(element, "address", scope)
-        local = (*LOCAL_ADDRESSES, socket.gethostname(), socket.getfqdn())
+        local = (*LOCAL_ADDRESSES, socket.gethostname())
         if address not in local:
             raise self.error(
                 scope, element, f"machine '{name}' at '{address}' is not this computer",

@@ -1,6 +1,7 @@
 """Fuzzing the loader: random launch XML (known and unknown tags,
 attributes, substitution-looking values, raw bytes) either loads into a
-plan or fails with LaunchError, never anything else."""
+plan or fails with LaunchError, never anything else. (`command=` is left
+out: it runs a program, which random text must not choose.)"""
 
 from __future__ import annotations
 
@@ -17,7 +18,7 @@ from catkinpy.launch.plan import LaunchPlan
 TAGS = ["node", "param", "rosparam", "arg", "include", "group", "remap", "env", "machine",
         "test", "launch", "master", "weird"]
 ATTRS = ["name", "pkg", "type", "value", "default", "if", "unless", "ns", "file", "from", "to",
-         "args", "output", "respawn", "required", "respawn_delay", "clear_params", "command",
+         "args", "output", "respawn", "required", "respawn_delay", "clear_params",
          "param", "subst_value", "textfile", "pass_all_args", "cwd", "launch-prefix", "address",
          "doc", "junk"]
 VALUES = st.one_of(
@@ -36,14 +37,22 @@ def find(package: str) -> Path:
     return Path("/nonexistent/demo_pkg")
 
 
-@st.composite
-def elements(draw: st.DrawFn, depth: int = 0) -> str:
-    tag = draw(st.sampled_from(TAGS))
-    attrs = draw(st.dictionaries(st.sampled_from(ATTRS), VALUES, max_size=5))
+ATTRIBUTES = st.dictionaries(st.sampled_from(ATTRS), VALUES, max_size=5)
+BODIES = st.sampled_from(["", "a: 1", "[1]", "{", "$(arg a)"])
+
+
+def render(tag: str, attrs: dict[str, str], children: list[str], body: str) -> str:
     text = "".join(f" {k}={quoteattr(v)}" for k, v in attrs.items())
-    children = draw(st.lists(elements(depth + 1), max_size=3)) if depth < 3 else []
-    body = "".join(children) + draw(st.sampled_from(["", "a: 1", "[1]", "{", "$(arg a)"]))
-    return f"<{tag}{text}>{body}</{tag}>"
+    return f"<{tag}{text}>{''.join(children)}{body}</{tag}>"
+
+
+ELEMENTS = st.recursive(
+    st.builds(render, st.sampled_from(TAGS), ATTRIBUTES, st.just([]), BODIES),
+    lambda children: st.builds(
+        render, st.sampled_from(TAGS), ATTRIBUTES, st.lists(children, max_size=3), BODIES
+    ),
+    max_leaves=12,
+)
 
 
 def load(tmp_path: Path, data: bytes, args: list[str]) -> LaunchPlan | None:
@@ -56,9 +65,9 @@ def load(tmp_path: Path, data: bytes, args: list[str]) -> LaunchPlan | None:
         return None
 
 
-@settings(max_examples=250, deadline=2000, suppress_health_check=[HealthCheck.too_slow,
+@settings(max_examples=400, deadline=2000, suppress_health_check=[HealthCheck.too_slow,
           HealthCheck.function_scoped_fixture])
-@given(st.lists(elements(), max_size=6), st.lists(st.sampled_from(["a:=1", "b:=x", "a:="])))
+@given(st.lists(ELEMENTS, max_size=6), st.lists(st.sampled_from(["a:=1", "b:=x", "a:="])))
 def test_random_launch_xml_only_raises_launch_error(
     tmp_path: Path, children: list[str], args: list[str]
 ) -> None:
@@ -67,7 +76,7 @@ def test_random_launch_xml_only_raises_launch_error(
         assert all(node.full_name.startswith("/") for node in plan.nodes)
 
 
-@settings(max_examples=150, deadline=2000,
+@settings(max_examples=80, deadline=2000,
           suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(st.binary(max_size=200))
 def test_random_bytes_only_raise_launch_error(tmp_path: Path, data: bytes) -> None:

@@ -161,3 +161,18 @@ def test_deep_yaml_is_a_launch_error(tmp_path: Path) -> None:
                 f"<launch><rosparam param='p'>{deep}</rosparam></launch>"):
         with pytest.raises(LaunchError, match="nested too deeply"):
             load_text(tmp_path, xml)
+
+
+def test_private_params_of_an_included_file_stay_in_it(tmp_path: Path) -> None:
+    """A deliberate difference: roslaunch 1.15 leaks an included file's
+    `~param` to the including file's later nodes when that file had a
+    `~param` of its own (the list is shared), and not otherwise; catkinpy
+    keeps an include's ~params, like a group's, to itself."""
+    (tmp_path / "inner.launch").write_text(
+        '<launch><param name="~inner" value="1"/>'
+        '<node pkg="demo_pkg" type="talker" name="in"/></launch>'
+    )
+    plan = load_text(tmp_path, '<launch><param name="~outer" value="1"/>'
+                               '<include file="$(dirname)/inner.launch"/>'
+                               '<node pkg="demo_pkg" type="talker" name="after"/></launch>')
+    assert plan.param_values() == {"/in/inner": 1, "/in/outer": 1, "/after/outer": 1}
