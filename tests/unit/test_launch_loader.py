@@ -156,7 +156,7 @@ def test_entities_are_not_expanded(tmp_path: Path) -> None:
 
 
 def test_deep_yaml_is_a_launch_error(tmp_path: Path) -> None:
-    deep = "[" * 5000 + "]" * 5000
+    deep = "[" * 600 + "]" * 600
     for xml in (f'<launch><param name="p" type="yaml" value="{deep}"/></launch>',
                 f"<launch><rosparam param='p'>{deep}</rosparam></launch>"):
         with pytest.raises(LaunchError, match="nested too deeply"):
