@@ -218,32 +218,63 @@ def layout(model: GraphModel, measure: Callable[[str], float] = text_width) -> L
     ranks = _order(ranks, segments)
 
     xs: dict[str, float] = {}
+    columns: list[tuple[float, float]] = []  # (left, right) of each rank
     left = MARGIN
     for members in ranks:
         column = max((sizes[v][0] for v in members), default=0.0)
+        columns.append((left, left + column))
         for vertex in members:
             xs[vertex] = left + column / 2
         left += column + RANK_GAP
     ys = _rows(ranks, segments, sizes)
 
-    top = min((ys[v] - sizes[v][1] / 2 for v in ys), default=0.0)
-    shift = MARGIN - top
+    raw_paths = []
+    for (u, v), (du, dv) in zip(edges, dag, strict=True):
+        points = _route(chains[(du, dv)], rank, xs, ys, sizes, columns)
+        if (du, dv) != (u, v):
+            points.reverse()
+        raw_paths.append((u, v, points))
+    # Edges bend around boxes, so they may reach above or below every box.
+    tops = [ys[v] - sizes[v][1] / 2 for v in ys] + [y for *_e, ps in raw_paths for _x, y in ps]
+    bottoms = [ys[v] + sizes[v][1] / 2 for v in ys] + [y for *_e, ps in raw_paths for _x, y in ps]
+    shift = MARGIN - min(tops, default=0.0)
     boxes = {
         v.id: Box(v, xs[v.id], ys[v.id] + shift, *sizes[v.id], rank[v.id]) for v in model.vertices
     }
-    paths = []
-    for (u, v), (du, dv) in zip(edges, dag, strict=True):
-        chain = chains[(du, dv)]
-        points = [(xs[chain[0]] + sizes[chain[0]][0] / 2, ys[chain[0]] + shift)]
-        points += [(xs[d], ys[d] + shift) for d in chain[1:-1]]
-        points.append((xs[chain[-1]] - sizes[chain[-1]][0] / 2, ys[chain[-1]] + shift))
-        if (du, dv) != (u, v):
-            points.reverse()
-        paths.append(EdgePath(u, v, tuple(points), model.edge_labels.get((u, v), "")))
-    bottom = max((b.bottom for b in boxes.values()), default=0.0)
+    paths = [
+        EdgePath(u, v, tuple((x, y + shift) for x, y in ps), model.edge_labels.get((u, v), ""))
+        for u, v, ps in raw_paths
+    ]
+    height = max(max(bottoms, default=0.0) + shift + MARGIN, 2 * MARGIN)
     width = max(left - RANK_GAP + MARGIN, 2 * MARGIN)
     public = [[v for v in r if not v.startswith("\0")] for r in ranks]
-    return Layout(boxes, paths, width, max(bottom + MARGIN, 2 * MARGIN), public)
+    return Layout(boxes, paths, width, height, public)
+
+
+def _route(
+    chain: list[str],
+    rank: dict[str, int],
+    xs: dict[str, float],
+    ys: dict[str, float],
+    sizes: dict[str, tuple[float, float]],
+    columns: list[tuple[float, float]],
+) -> list[tuple[float, float]]:
+    """An edge's points: straight through every column (beside the boxes
+    there, at the dummy's height), bending only in the gaps between columns."""
+    first, last = chain[0], chain[-1]
+    points = [(xs[first] + sizes[first][0] / 2, ys[first])]
+    points.append((columns[rank[first]][1], ys[first]))
+    for dummy in chain[1:-1]:
+        column_left, column_right = columns[rank[dummy]]
+        points += [(column_left, ys[dummy]), (column_right, ys[dummy])]
+    points.append((columns[rank[last]][0], ys[last]))
+    points.append((xs[last] - sizes[last][0] / 2, ys[last]))
+    # Drop zero-length legs (a box as wide as its column).
+    kept = [points[0]]
+    for point in points[1:]:
+        if abs(point[0] - kept[-1][0]) > 0.01 or abs(point[1] - kept[-1][1]) > 0.01:
+            kept.append(point)
+    return kept
 
 
 def _rows(

@@ -91,6 +91,15 @@ def _check_layout(model: GraphModel, drawing: Layout) -> None:
     assert len(drawing.edges) == len([e for e in model.edges if e[0] != e[1]])
     for edge in drawing.edges:
         assert len(edge.points) >= 2
+        # Between columns an edge bends; inside a column it runs straight and
+        # must not cross any box but its own two ends.
+        others = [b for k, b in boxes.items() if k not in (edge.source, edge.target)]
+        for (x0, y0), (x1, y1) in zip(edge.points, edge.points[1:], strict=False):
+            if abs(y0 - y1) < 0.01:
+                low, high = sorted((x0, x1))
+                for b in others:
+                    hit = b.top < y0 < b.bottom and low < b.right and b.left < high
+                    assert not hit, f"{edge.source}->{edge.target} crosses {b.vertex.id}"
 
 
 def test_tutorial_layout_ranks_flow_left_to_right() -> None:
@@ -117,7 +126,12 @@ def test_long_edges_bend_through_one_point_per_rank() -> None:
     rank = {k: b.rank for k, b in drawing.boxes.items()}
     assert rank["/t2"] - rank["/a"] == 3
     (long_edge,) = [e for e in drawing.edges if (e.source, e.target) == ("/a", "/t2")]
-    assert len(long_edge.points) == 4
+    # Straight beside the boxes of each of the two ranks crossed (two points each).
+    crossed = [b for b in drawing.boxes.values() if b.rank in (1, 2)]
+    beside = [
+        (x, y) for x, y in long_edge.points if any(b.left - 1 <= x <= b.right + 1 for b in crossed)
+    ]
+    assert len(beside) == 4
 
 
 def test_cycles_are_laid_out() -> None:
