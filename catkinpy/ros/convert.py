@@ -6,14 +6,12 @@ Works from what every generated message class carries:
 this is our own. Slot types are told apart by class name so that nothing
 here imports rosidl_parser (or rclpy) at module import.
 
-`format_message` prints like ROS 1's genpy `strify_message`, which is what
-`rostopic echo` and `rosservice call` show: strings double-quoted, bools
-`True`/`False`, numeric arrays inline `[1, 2]`, nested messages indented.
+`format_message` prints like ROS 1's genpy `strify_message` (in
+message_text.py).
 """
 
 from __future__ import annotations
 
-import math
 import time
 from collections.abc import Mapping, Sequence
 from typing import Any
@@ -263,78 +261,12 @@ def message_type_name(msg_class: Any) -> str:
 # ---------------------------------------------------------------- text output
 
 
-def _quoted(text: str) -> str:
-    if not text:
-        return "''"
-    import yaml
-
-    dumped: str = yaml.dump(text, default_style='"')
-    return dumped.rstrip("\n")
-
-
-def _scalar(value: Any) -> str:
-    if isinstance(value, float) and not isinstance(value, bool):
-        return _float_text(value)
-    return str(value)
-
-
-def _float_text(value: float) -> str:
-    """Python's shortest repr, as genpy prints floats; `inf`/`nan` stay as ROS 1
-    shows them (LaserScan ranges), and an exponent gets a `.0` so YAML 1.1
-    (PyYAML) reads `1.0e+20` back as a float, not the string `1e+20`."""
-    text = repr(float(value))
-    if math.isinf(value) or math.isnan(value) or "e" not in text or "." in text:
-        return text
-    mantissa, exponent = text.split("e")
-    return f"{mantissa}.0e{exponent}"
-
-
-def _array_text(items: list[Any], slot: Any, indent: str, noarr: bool) -> str:
-    if not items:
-        return "[]"
-    inner = slot.value_type
-    if _kind(inner) == "NamespacedType":
-        child = indent + "  "
-        return "\n" + "\n".join(
-            f"{indent}- {_message_text(v, child, noarr)}" for v in items
-        )
-    if isinstance(items[0], str):
-        import yaml
-
-        dumped = str(yaml.dump(items)).rstrip("\n")
-        if dumped.startswith("["):
-            return dumped
-        return "\n" + "\n".join(indent + line for line in dumped.splitlines())
-    return "[" + ", ".join(_scalar(v) for v in to_value(items, slot)) + "]"
-
-
-def _field_text(value: Any, slot: Any, indent: str, noarr: bool) -> str:
-    kind = _kind(slot)
-    if _is_array(slot):
-        if noarr:
-            return _quoted(f"<array type: {type_text(slot.value_type)}, length: {len(value)}>")
-        return _array_text(list(value), slot, indent, noarr)
-    if kind == "NamespacedType":
-        return _message_text(value, indent, noarr)
-    if isinstance(value, str):
-        return _quoted(value)
-    if isinstance(value, bytes):
-        return str(value[0] if value else 0)
-    return _scalar(value)
-
-
-def _message_text(msg: Any, indent: str, noarr: bool) -> str:
-    lines = [
-        f"{indent}{name}: {_field_text(getattr(msg, name), slot, indent + '  ', noarr)}"
-        for name, slot in fields_of(type(msg))
-    ]
-    body = "\n".join(lines)
-    return "\n" + body if indent else body
-
-
 def format_message(msg: Any, *, noarr: bool = False) -> str:
-    """The message as `rostopic echo` prints it (without the `---` line)."""
-    return _message_text(msg, "", noarr)
+    """The message as `rostopic echo` prints it (without the `---` line); see
+    catkinpy.ros.message_text."""
+    from catkinpy.ros.message_text import message_text
+
+    return message_text(msg, noarr=noarr)
 
 
 def parse_yaml(text: str, what: str = "YAML") -> Any:

@@ -12,6 +12,7 @@ from catkinpy.errors import RosError
 from catkinpy.ros.convert import format_message
 from catkinpy.ros.graph import Graph
 from catkinpy.ros.interfaces import message_class, ros1_name
+from catkinpy.ros.subscribe import subscription_qos, wait_for_publisher
 
 
 def echo(
@@ -26,11 +27,11 @@ def echo(
     """Yield each message of topic `name` as text (without the `---`), at most
     `count` of them. Waits up to `timeout` seconds for a publisher and for the
     first message (None: forever); RosError when nothing came."""
-    topic, ros2_type = graph.wait_for_publisher(name, timeout, on_waiting)
+    topic, ros2_type = wait_for_publisher(graph, name, timeout, on_waiting)
     msg_class = message_class(ros2_type)
     received: collections.deque[Any] = collections.deque()
     graph.node.create_subscription(
-        msg_class, topic, lambda msg: received.append(msg), graph.subscription_qos(topic)
+        msg_class, topic, lambda msg: received.append(msg), subscription_qos(graph, topic)
     )
     first_deadline = None if timeout is None else time.monotonic() + timeout
     shown = 0

@@ -15,13 +15,10 @@ announcement, every 0.5 s with the Fast DDS profile catkinpy ships (3 s
 without it), so before that a fresh process's view can be complete-looking
 and still miss a node. All bounded by a deadline.
 
-On one host there is a better signal: RTPS participants bind well-known UDP
-ports (7400 + 250 * domain + 10 + 2 * participant id, the metatraffic
-unicast port), so /proc/net/udp tells how many participants of our domain
-are alive on this machine before DDS has told us anything. `settle` waits
-until discovery has found at least that many; with
-ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST that is the whole graph, so it can
-answer as soon as the numbers match instead of after a fixed minimum.
+On one host there is a better signal (participants.py): the count of
+participants of our domain alive on this machine. `settle` waits until
+discovery has found that many; with ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST
+that is the whole graph, so it answers as soon as the numbers match.
 """
 
 from __future__ import annotations
@@ -31,41 +28,19 @@ import os
 import time
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
-from pathlib import Path
 from types import TracebackType
 from typing import Any
 
 from catkinpy.errors import RosError
 from catkinpy.ros.interfaces import ros1_name
+from catkinpy.ros.participants import local_participants as local_participants
+from catkinpy.ros.participants import localhost_only
 
 POLL = 0.02
 SETTLE_MIN = 0.6
 SETTLE_QUIET = 0.1
 SETTLE_DEADLINE = 1.5
 DISCOVERY_TOPIC = "ros_discovery_info"
-
-
-def local_participants(domain_id: int) -> int | None:
-    """How many RTPS participants of `domain_id` run on this machine (counted
-    by their bound metatraffic unicast ports), or None when unknown."""
-    base = 7400 + 250 * domain_id
-    ports: set[int] = set()
-    for table in ("/proc/net/udp", "/proc/net/udp6"):
-        try:
-            lines = Path(table).read_text(encoding="ascii").splitlines()[1:]
-        except OSError:
-            continue
-        for line in lines:
-            fields = line.split()
-            if len(fields) > 1:
-                ports.add(int(fields[1].rsplit(":", 1)[1], 16))
-    if not ports:
-        return None
-    return sum(1 for offset in range(10, 250, 2) if base + offset in ports)
-
-
-def _localhost_only() -> bool:
-    return os.environ.get("ROS_AUTOMATIC_DISCOVERY_RANGE", "").upper() == "LOCALHOST"
 
 
 def _fqn(name: str, namespace: str) -> str:
@@ -221,7 +196,7 @@ class Graph:
     ) -> Snapshot:
         """The graph once it stopped changing for `quiet` seconds (and at least
         `minimum` seconds after joining), or as it is at `deadline`."""
-        if minimum == SETTLE_MIN and _localhost_only() and self.domain_id is not None:
+        if minimum == SETTLE_MIN and localhost_only() and self.domain_id is not None:
             # The port count covers the whole graph: no need to wait for late announcements.
             minimum = 0.0
         current = self.snapshot()
@@ -294,9 +269,9 @@ class Graph:
         until `timeout` seconds after joining."""
         if present(self.settle()):
             return True
-        if _localhost_only() and self._names_complete():
+        if localhost_only() and self._names_complete():
             return False
-        left = timeout - self._age()
+        left = timeout - self.age()
         return self.wait_until(lambda: present(self.snapshot()), max(0.0, left))
 
     def find_node(self, name: str, timeout: float = 3.0) -> str:
@@ -325,51 +300,6 @@ class Graph:
             "service", service, self.snapshot().services, "list the services: catkinpy service list"
         )
 
-    def _age(self) -> float:
+    def age(self) -> float:
+        """Seconds since this process joined the graph."""
         return time.monotonic() - self.started
-
-    def wait_for_publisher(
-        self, name: str, timeout: float | None, on_waiting: Callable[[str], None]
-    ) -> tuple[str, str]:
-        """(topic, ROS 2 type) once `name` has a publisher, telling `on_waiting`
-        once if it has none yet (like rostopic); RosError after `timeout`."""
-        topic = resolve_name(name)
-
-        def published() -> bool:
-            return bool(self.node.get_publishers_info_by_topic(topic))
-
-        if not self.wait_until(published, min(timeout or SETTLE_DEADLINE, SETTLE_DEADLINE)):
-            on_waiting(f"WARNING: topic [{topic}] does not appear to be published yet")
-            left = None if timeout is None else max(0.0, timeout - self._age())
-            if not self.wait_until(published, left):
-                known = self.snapshot().topics
-                waited = f"within {timeout:.1f} s" if timeout is not None else ""
-                if topic in known:
-                    raise RosError(
-                        f"no publisher on [{topic}] {waited}",
-                        hint="start the node that publishes it, or give --timeout more seconds",
-                    )
-                error = not_found("topic", topic, known, "start the node that publishes it")
-                error.message += f": nothing published it {waited}"
-                raise error
-        infos = self.node.get_publishers_info_by_topic(topic)
-        return topic, str(infos[0].topic_type)
-
-    def subscription_qos(self, topic: str, depth: int = 10) -> Any:
-        """A QoS that matches every current publisher of `topic`: reliable and
-        transient-local only when all of them are (so latched data arrives)."""
-        from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
-
-        infos = self.node.get_publishers_info_by_topic(topic)
-        reliable = bool(infos) and all(
-            i.qos_profile.reliability == ReliabilityPolicy.RELIABLE for i in infos
-        )
-        latched = bool(infos) and all(
-            i.qos_profile.durability == DurabilityPolicy.TRANSIENT_LOCAL for i in infos
-        )
-        make: Any = QoSProfile
-        return make(
-            depth=depth,
-            reliability=ReliabilityPolicy.RELIABLE if reliable else ReliabilityPolicy.BEST_EFFORT,
-            durability=DurabilityPolicy.TRANSIENT_LOCAL if latched else DurabilityPolicy.VOLATILE,
-        )

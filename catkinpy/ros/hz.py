@@ -15,6 +15,7 @@ from typing import Any
 
 from catkinpy.ros.graph import Graph
 from catkinpy.ros.interfaces import message_class
+from catkinpy.ros.subscribe import subscription_qos, wait_for_publisher
 
 REPORT_PERIOD = 1.0
 
@@ -90,14 +91,14 @@ def _subscribe_raw(
     graph: Graph, name: str, timeout: float | None, on_waiting: Callable[[str], None],
     callback: Callable[[bytes, float], None],
 ) -> str:
-    topic, ros2_type = graph.wait_for_publisher(name, timeout, on_waiting)
+    topic, ros2_type = wait_for_publisher(graph, name, timeout, on_waiting)
 
     def received(data: bytes, info: Any) -> None:
         stamp = info.get("received_timestamp") if isinstance(info, dict) else None
         callback(data, stamp / 1e9 if stamp else time.time())
 
     graph.node.create_subscription(
-        message_class(ros2_type), topic, received, graph.subscription_qos(topic, depth=100),
+        message_class(ros2_type), topic, received, subscription_qos(graph, topic, depth=100),
         raw=True,
     )
     return topic

@@ -6,6 +6,7 @@ from __future__ import annotations
 import re
 import statistics
 import subprocess
+import sys
 import time
 
 import pytest
@@ -209,3 +210,23 @@ def test_pub_bad_input_fails_before_joining(args: list[str], expected: str) -> N
     assert result.stderr.startswith("catkinpy topic pub: " + expected), result.stderr
     assert "\nhint: " in result.stderr
     assert "Traceback" not in result.stderr
+
+
+def test_echo_noarr_of_the_bundled_camera(procs: ProcessGroup, graph: GraphProbe,
+                                          ros_env: dict[str, str]) -> None:
+    """The tutorial's own case: the simulated Astra's 640x480 frames."""
+    from catkinpy.resources import bundled_dir
+
+    camera = bundled_dir() / "astra_launch" / "nodes" / "camera.py"
+    if not camera.is_file():
+        pytest.skip("the bundled camera is not there")
+    procs.start([sys.executable, str(camera)])
+    wait_in_graph(graph, "/camera")
+    result = catkinpy(ros_env, "topic", "echo", "-n", "1", "--noarr", "/camera/rgb/image_raw")
+    assert result.code == 0, result.err
+    (doc,) = [d for d in yaml.safe_load_all(result.out) if d is not None]
+    assert doc["header"]["frame_id"] == "camera_rgb_optical_frame"
+    assert (doc["height"], doc["width"], doc["encoding"]) == (480, 640, "rgb8")
+    assert doc["data"] == "<array type: uint8, length: 921600>"
+    info = catkinpy(ros_env, "node", "info", "/camera")
+    assert " * /camera/rgb/image_raw [sensor_msgs/Image]\n" in info.out
