@@ -252,6 +252,7 @@ def _make_changed(
             folder=str(pkg.path),
             fingerprint=fingerprint(pkg),
             executables=tuple(exe.name for exe in pkg.executables),
+            sources=tuple(str(exe.source.resolve()) for exe in pkg.executables),
             notes=tuple(commented_notes(pkg)),
         )
         for pkg in selected
@@ -273,10 +274,26 @@ def _make_changed(
         for pkg in selected
     )
     _report_checked(reporter, results, new_state)
-    rewrite_setup = bool(changed) or state.environment != environment
+    # The setup files and relays depend on the environment only (and a relay
+    # on its executable's source path): an edited package keeps them, so the
+    # edit-and-make loop renders no template.
+    same_environment = state.environment == environment and not options.force
+    current_relays = {
+        pkg.name
+        for pkg in changed
+        if same_environment
+        and _same_relays(state.packages.get(pkg.name), records[pkg.name])
+        and devel_complete(workspace, pkg)
+    }
     try:
         devel_space.write_devel_space(
-            workspace, changed, set(new_state.order), set(state.packages), rewrite_setup, settings
+            workspace,
+            changed,
+            set(new_state.order),
+            set(state.packages),
+            not same_environment,
+            current_relays,
+            settings,
         )
     except OSError as error:
         raise _write_error(error, workspace.devel, "the devel space") from error
@@ -286,6 +303,13 @@ def _make_changed(
     except OSError as error:
         raise _write_error(error, workspace.build, "the build space") from error
     return results
+
+
+def _same_relays(before: PackageRecord | None, now: PackageRecord) -> bool:
+    return before is not None and (before.executables, before.sources) == (
+        now.executables,
+        now.sources,
+    )
 
 
 def _write_error(error: OSError, folder: Path, what: str) -> BuildError:

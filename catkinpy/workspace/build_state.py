@@ -4,7 +4,8 @@
 catkinpy version, the interpreter, the workspace path, the templates, the
 package folders) and a record per package: the fingerprint of its folder
 (package.xml and CMakeLists.txt content, the list of its Python files with
-mtimes and sizes), its executables, and the notes make printed for it.
+mtimes and sizes), its executables and their sources, and the notes make
+printed for it.
 
 Everything here works on folders, without parsing a package.xml: a no-op
 make walks src/, compares fingerprints and is done (no XML parser loaded).
@@ -23,7 +24,7 @@ from catkinpy import __version__
 from catkinpy.fsutil import atomic_write
 
 STATE_NAME = "catkinpy_state.json"
-STATE_FORMAT = 2
+STATE_FORMAT = 3
 _SKIP_DIRS = {"__pycache__", ".git", "build", "devel"}
 # The rules of discovery.find_package_folders (a test keeps the two equal).
 _IGNORE_MARKERS = frozenset({"CATKIN_IGNORE", "COLCON_IGNORE", "AMENT_IGNORE"})
@@ -34,6 +35,7 @@ class PackageRecord:
     folder: str
     fingerprint: str
     executables: tuple[str, ...] = ()
+    sources: tuple[str, ...] = ()  # of each executable, in the same order
     notes: tuple[str, ...] = ()
 
 
@@ -60,6 +62,7 @@ def _record(data: object) -> PackageRecord | None:
             folder=str(data["folder"]),
             fingerprint=str(data["fingerprint"]),
             executables=tuple(str(x) for x in data.get("executables", ())),
+            sources=tuple(str(x) for x in data.get("sources", ())),
             notes=tuple(str(x) for x in data.get("notes", ())),
         )
     except (KeyError, TypeError):

@@ -102,16 +102,20 @@ def is_relay(path: Path) -> bool:
     return RELAY_MARKER.encode() in head
 
 
-def write_package(workspace: Workspace, package: Package, settings: DevelSettings) -> list[Path]:
+def write_package(
+    workspace: Workspace, package: Package, settings: DevelSettings, relays_current: bool = False
+) -> list[Path]:
     """Write the relays and share/ files of `package` and remove relays of
-    executables it no longer declares. Returns the relay paths."""
+    executables it no longer declares. With `relays_current`, the caller
+    knows the relays already hold what they would be rendered to. Returns
+    the relay paths."""
     lib = workspace.devel / "lib" / package.name
     relays: list[Path] = []
     for exe in package.executables:
         relay = lib / exe.name
-        write_if_changed(
-            relay, render_relay(package.name, exe.name, exe.source, settings), EXECUTABLE_MODE
-        )
+        if not relays_current:
+            text = render_relay(package.name, exe.name, exe.source, settings)
+            write_if_changed(relay, text, EXECUTABLE_MODE)
         relays.append(relay)
     remove_stale_relays(lib, {exe.name for exe in package.executables})
     manifest = package.manifest.path
@@ -159,11 +163,13 @@ def write_devel_space(
     keep: set[str],
     built_before: set[str],
     rewrite_setup: bool,
+    current_relays: set[str],
     settings: DevelSettings,
 ) -> None:
     """Bring devel/ up to date: setup files (when `rewrite_setup` or one is
-    missing), the files of each `changed` package, and nothing left of the
-    packages that are gone (not in `keep`, but built before or in share/)."""
+    missing), the files of each `changed` package (relays rendered unless the
+    package is in `current_relays`), and nothing left of the packages that
+    are gone (not in `keep`, but built before or in share/)."""
     devel = workspace.devel
     if rewrite_setup or any(not (devel / name).is_file() for name in SETUP_TEMPLATES):
         write_setup_files(workspace, settings)
@@ -172,7 +178,7 @@ def write_devel_space(
     if not ignore.exists():
         ignore.touch()
     for package in changed:
-        write_package(workspace, package, settings)
+        write_package(workspace, package, settings, package.name in current_relays)
     share = devel / "share"
     present = {entry.name for entry in share.iterdir()} if share.is_dir() else set()
     remove_packages(workspace, sorted((built_before | present) - keep))

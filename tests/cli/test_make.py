@@ -409,3 +409,35 @@ def test_sourced_setup_runs_rosrun_from_anywhere(
     )
     assert done.returncode == 0, done.stderr
     assert done.stdout == "node ['--ros-args', '-r', '__node:=n']\n"
+
+
+def test_edit_and_make_renders_no_template(ws: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """The learner's loop (edit the node, make) re-checks the package but
+    keeps its relay: no Jinja2 import, the same relay file."""
+    _make(capsys)
+    relay = ws / "devel" / "lib" / "tutorial_pkg" / "tutorial_pkg_node"
+    inode = relay.stat().st_ino
+    node = ws / "src" / "tutorial_pkg" / "src" / "tutorial_pkg_node.py"
+    node.write_text("print('edited')\n# and longer\n")
+    code = (
+        "import sys\nfrom catkinpy.cli.app import run\nassert run(['make']) == 0\n"
+        "print('jinja2' in sys.modules)\n"
+    )
+    done = subprocess.run([sys.executable, "-c", code], cwd=ws, capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    assert "[100%] Built tutorial_pkg (1 executable: tutorial_pkg_node)" in done.stdout
+    assert done.stdout.splitlines()[-1] == "False"
+    assert relay.stat().st_ino == inode
+
+
+def test_moved_source_updates_the_relay(ws: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    _make(capsys)
+    pkg = ws / "src" / "tutorial_pkg"
+    (pkg / "scripts").mkdir()
+    (pkg / "scripts" / "moved.py").write_text("print('moved')\n")
+    (pkg / "CMakeLists.txt").write_text(
+        "project(tutorial_pkg)\nadd_executable(tutorial_pkg_node scripts/moved.py)\n"
+    )
+    assert _make(capsys)[0] == 0
+    relay = ws / "devel" / "lib" / "tutorial_pkg" / "tutorial_pkg_node"
+    assert f"{pkg}/scripts/moved.py" in relay.read_text()

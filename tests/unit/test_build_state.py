@@ -66,7 +66,7 @@ def test_state_round_trip(tmp_path: Path) -> None:
         "env",
         ["a", "b"],
         {
-            "a": PackageRecord("/ws/src/a", "1", ("node",), ("a note",)),
+            "a": PackageRecord("/ws/src/a", "1", ("node",), ("/ws/src/a/node.py",), ("note",)),
             "b": PackageRecord("/ws/src/b", "2"),
         },
     )
@@ -102,7 +102,7 @@ def test_unreadable_state_means_full_build(tmp_path: Path) -> None:
         "{not json",
         "[]",
         '{"format": 99, "environment": "e", "order": [], "packages": {}}',
-        '{"format": 2, "environment": "e", "order": [], "packages": {"a": {"folder": "x"}}}',
+        '{"format": 3, "environment": "e", "order": [], "packages": {"a": {"folder": "x"}}}',
     ):
         (tmp_path / STATE_NAME).write_text(text)
         assert load_state(tmp_path) == BuildState()
