@@ -1,5 +1,6 @@
 """`catkinpy make` on workspaces of 1, 10 and 100 packages: a full make
-(build/ and devel/ removed first) and a no-op make (nothing changed).
+(build/ and devel/ removed first), a no-op make (nothing changed) and a make
+after one node source was edited (the learner's loop).
 
 Targets: 1 package full < 0.3 s, no-op < 0.15 s; 100 packages full < 2 s,
 no-op < 0.3 s; the cost per package at 100 no more than twice that at 10
@@ -90,18 +91,25 @@ def make_workspace(root: Path, count: int) -> Path:
     return root
 
 
-def measure_make(count: int, repeat: int) -> tuple[Timing, Timing]:
+def measure_make(count: int, repeat: int) -> dict[str, Timing]:
+    """Timings of a full make, a no-op make and a make after one node edit."""
     with tempfile.TemporaryDirectory(prefix="catkinpy-bench-") as tmp:
         ws = make_workspace(Path(tmp) / "ws", count)
         make = run_command([*catkinpy_argv(), "make"], cwd=ws)
+        node = ws / "src" / "pkg_000" / "src" / "node.py"
 
         def clean() -> None:
             shutil.rmtree(ws / "build", ignore_errors=True)
             shutil.rmtree(ws / "devel", ignore_errors=True)
 
-        full = measure(make, repeat, prepare=clean)
-        noop = measure(make, repeat)
-        return full, noop
+        def edit() -> None:
+            node.write_text(node.read_text() + "\n")
+
+        return {
+            "full": measure(make, repeat, prepare=clean),
+            "no-op": measure(make, repeat),
+            "one edit": measure(make, repeat, prepare=edit),
+        }
 
 
 def run() -> list[Result]:
@@ -109,9 +117,9 @@ def run() -> list[Result]:
                for count in COUNTS}
     limits = {(1, "full"): 0.3, (1, "no-op"): 0.15, (100, "full"): 2.0, (100, "no-op"): 0.3}
     results = []
-    for count, (full, noop) in figures.items():
+    for count, timings in figures.items():
         noun = "package" if count == 1 else "packages"
-        for kind, timing in (("full", full), ("no-op", noop)):
+        for kind, timing in timings.items():
             results.append(
                 Result(
                     f"make, {count} {noun}, {kind}",
@@ -122,7 +130,7 @@ def run() -> list[Result]:
             )
     # Linear growth: the CPU cost of each package beyond the first, at 100
     # packages, at most twice what it is at 10 (CPU: steadier than wall time).
-    first, ten, hundred = (figures[count][0].cpu for count in COUNTS)
+    first, ten, hundred = (figures[count]["full"].cpu for count in COUNTS)
     per10, per100 = (ten - first) / 9, (hundred - first) / 99
     results.append(
         Result(
