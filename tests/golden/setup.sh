@@ -29,6 +29,8 @@ export CATKINPY_DEVEL
 _catkinpy_prepend ROS_PACKAGE_PATH /ws/src
 _catkinpy_prepend PATH /b
 unset -f _catkinpy_prepend
+# PATH's order changed: forget where the shell found commands before.
+hash -r 2>/dev/null || true
 
 catkin_init_workspace() {
   /venv/bin/catkinpy init_workspace "$@"
