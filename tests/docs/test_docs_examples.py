@@ -1,0 +1,62 @@
+"""Every ```sh example of docs/ runs as written (one shell per page, in a
+fresh HOME, after `eval "$(catkinpy shell-init)"`), and docs/steps/ holds
+exactly the step texts `tutorial show` renders."""
+
+from __future__ import annotations
+
+import os
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from catkinpy.tutorial.render_docs import rendered_docs
+from tests.conftest import REPO
+
+DOCS = REPO / "docs"
+SH_BLOCK = re.compile(r"^```sh\n(.*?)^```$", re.MULTILINE | re.DOTALL)
+PAGES = sorted(p for p in DOCS.rglob("*.md") if SH_BLOCK.search(p.read_text(encoding="utf-8")))
+
+
+def sh_blocks(page: Path) -> list[str]:
+    return SH_BLOCK.findall(page.read_text(encoding="utf-8"))
+
+
+def test_the_pages_with_examples_are_found() -> None:
+    names = {page.name for page in PAGES}
+    assert {"getting-started.md", "ros1-to-catkinpy.md"} <= names
+
+
+@pytest.mark.ros
+@pytest.mark.timeout(120)
+@pytest.mark.parametrize("page", PAGES, ids=lambda p: str(p.relative_to(DOCS)))
+def test_shell_examples_run(page: Path, home: Path, ros_env: dict[str, str]) -> None:
+    script = 'set -e\neval "$(catkinpy shell-init)"\n' + "\n".join(sh_blocks(page))
+    env = {
+        **ros_env,
+        "CATKINPY_TUTORIAL_DOMAIN_ID": ros_env["ROS_DOMAIN_ID"],
+        "PATH": os.path.dirname(sys.executable) + os.pathsep + ros_env.get("PATH", ""),
+    }
+    done = subprocess.run(
+        ["bash", "-c", script], cwd=home, env=env, capture_output=True, text=True, timeout=110,
+        stdin=subprocess.DEVNULL,
+    )  # fmt: skip
+    shown = f"{page}:\n{script}\n--- stdout\n{done.stdout}\n--- stderr\n{done.stderr}"
+    assert done.returncode == 0, shown
+    if page.name == "getting-started.md":
+        assert "/example_node" in done.stdout
+        assert done.stdout.count(" done: all ") == 3
+    if page.name == "ros1-to-catkinpy.md":
+        assert f"{home}/catkin_ws/src/my_pkg" in done.stdout
+        assert "uint8 data" in done.stdout
+
+
+def test_step_docs_are_the_rendered_step_texts() -> None:
+    expected = rendered_docs()
+    present = {p.name: p.read_text(encoding="utf-8") for p in (DOCS / "steps").glob("*.md")}
+    assert sorted(present) == sorted(expected), "run: python -m catkinpy.tutorial.render_docs"
+    for name, text in expected.items():
+        stale = f"docs/steps/{name} is stale: python -m catkinpy.tutorial.render_docs"
+        assert present[name] == text, stale
