@@ -61,10 +61,15 @@ def graph_command(
         active_only=active,
     )
     if output is None:
+        import sys
+
         from catkinpy.graphview.text import render_text
 
         text = render_text(model)
         print(text or "no nodes are running", end="" if text else "\n")
+        if text and sys.stdout.isatty():
+            hint = "hint: for a picture: catkinpy graph -o graph.svg (or .png, .html)"
+            print(hint, file=sys.stderr)
         return
     from catkinpy.graphview.render import render_file
 
