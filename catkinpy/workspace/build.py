@@ -243,7 +243,7 @@ def _make_changed(
     ]
     # Names and dependencies of every selected package (cheap: a package may
     # lose a dependency without changing); node sources only where changed.
-    validate_packages(selected, known_names(everything), sources=False)
+    validate_packages(selected, known_names(everything, workspace.src), sources=False)
     jobs = options.jobs if options.jobs is not None else (os.cpu_count() or 1)
     check_sources_in_parallel(changed, jobs)
 

@@ -4,7 +4,9 @@ parallel) and the notes a learner gets about commented-out executables."""
 
 from __future__ import annotations
 
+import os
 from collections.abc import Sequence
+from pathlib import Path
 
 from catkinpy.errors import BuildError, WorkspaceError
 from catkinpy.workspace.model import Package, Workspace
@@ -43,16 +45,21 @@ def select(
     return [pkg for pkg in ordered if pkg.name in chosen]
 
 
-def known_names(packages: Sequence[Package]) -> set[str]:
+def known_names(packages: Sequence[Package], src: Path) -> set[str]:
     """Names a dependency may point at besides installed Python packages: the
-    workspace, the bundled underlay and the ROS names catkinpy provides."""
-    from catkinpy.resources import bundled_dir
+    workspace's packages (`packages`, from `src`), those of the workspaces
+    this one overlays (ROS_PACKAGE_PATH, as `source devel/setup.sh` sets it),
+    the bundled underlay and the ROS names catkinpy provides."""
     from catkinpy.workspace.discovery import scan_packages
+    from catkinpy.workspace.index import package_roots
     from catkinpy.workspace.validate import known_ros_packages
 
     known = known_ros_packages()
     known.update(pkg.name for pkg in packages)
-    known.update(pkg.name for pkg in scan_packages(bundled_dir(), bundled=True)[0])
+    here = os.path.realpath(src)
+    for root, bundled in package_roots(cwd=src):
+        if os.path.realpath(root) != here:
+            known.update(pkg.name for pkg in scan_packages(root, bundled=bundled)[0])
     return known
 
 

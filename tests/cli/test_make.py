@@ -441,3 +441,20 @@ def test_moved_source_updates_the_relay(ws: Path, capsys: pytest.CaptureFixture[
     assert _make(capsys)[0] == 0
     relay = ws / "devel" / "lib" / "tutorial_pkg" / "tutorial_pkg_node"
     assert f"{pkg}/scripts/moved.py" in relay.read_text()
+
+
+def test_dependency_on_an_underlay_workspace(
+    ws: Path, capsys: pytest.CaptureFixture[str], tmp_path: Path,
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    """A package may depend on one of a workspace sourced before (an
+    underlay on ROS_PACKAGE_PATH), as with chained catkin workspaces."""
+    underlay = tmp_path / "underlay_ws"
+    make_tree(underlay / "src", package_files("shared_lib"))
+    make_tree(ws / "src", package_files("user", depends=["shared_lib"]))
+    code, _, err = _make(capsys)
+    assert code == 1 and "user depends on 'shared_lib'" in err
+    monkeypatch.setenv("ROS_PACKAGE_PATH", f"{underlay}/src")
+    code, out, err = _make(capsys)
+    assert (code, err) == (0, "")
+    assert "Built user" in out and "shared_lib" not in out
