@@ -50,7 +50,7 @@ def node_trouble(ctx: RunContext) -> str | None:
     if status is None:
         return None
     tail = ctx.node.last_lines()
-    return f"your node exited (status {status})" + (f": {tail}" if tail else " without output")
+    return f"your node stopped (exit status {status})" + (f": {tail}" if tail else "")
 
 
 def check_node_in_graph(check: Check, ctx: RunContext) -> CheckResult:
@@ -60,7 +60,7 @@ def check_node_in_graph(check: Check, ctx: RunContext) -> CheckResult:
     others = [n for n in ctx.nodes_seen if not n.startswith("/camera") and n != "/image_saver"]
     trouble = node_trouble(ctx)
     if trouble:
-        hint = f"{trouble}; fix the error it shows, then check again"
+        hint = f"{trouble}; fix that, then check again"
     elif others:
         hint = (
             f"a node named {', '.join(others)} appeared instead: name it in the constructor, "

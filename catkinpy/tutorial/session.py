@@ -65,8 +65,17 @@ class Started:
         return self.popen.poll()
 
     def last_lines(self, count: int = 3) -> str:
+        """What the process said last: for a Python traceback, the place in
+        the learner's file and the error (`file.py:52: NameError: ...`)."""
         lines = [line for line in self.output().splitlines() if line.strip()]
-        return " | ".join(lines[-count:])
+        if not lines:
+            return ""
+        places = re.findall(r'^\s*File "([^"]+)", line (\d+)', self.output(), re.MULTILINE)
+        learner = [(f, n) for f, n in places if "site-packages" not in f and "/catkinpy/" not in f]
+        if "Traceback (most recent call last):" in self.output() and (learner or places):
+            file, line = (learner or places)[-1]
+            return f"{file}:{line}: {lines[-1].strip()}"
+        return " | ".join(line.strip() for line in lines[-count:])
 
 
 @dataclass
