@@ -240,7 +240,14 @@ class ParamClient:
             for param, value in params.items():
                 flat[ros1_name(base, param)[1:].replace("/", ".")] = value
         if not owners and full != "/":
-            raise RosError(f"no node or parameter under [{full}]", hint=_close(full, self.nodes))
+            if self.server is not None:  # a global namespace, e.g. /robot
+                held = self.get(full)
+                return held if isinstance(held, dict) else {full.rsplit("/", 1)[-1]: held}
+            raise RosError(
+                f"no node or parameter under [{full}]",
+                hint=_close(full, self.nodes)
+                or "list the nodes: catkinpy node list (to write a file, name it FILE.yaml)",
+            )
         prefix = full.strip("/").replace("/", ".")
         return dict(nest(flat, prefix)) if prefix else dict(nest(flat))
 

@@ -190,6 +190,7 @@ def test_global_parameters_live_on_the_launch_parameter_server(
 
     assert catkinpy(ros_env, "param", "get", "/robot/name").out == "rosbot\n"
     assert catkinpy(ros_env, "param", "get", "/robot").out == "name: rosbot\n"
+    assert catkinpy(ros_env, "param", "dump", "/robot").out == "name: rosbot\n"
     assert catkinpy(ros_env, "param", "set", "/use_gazebo", "true").code == 0
     assert catkinpy(ros_env, "param", "get", "/use_gazebo").out == "true\n"
     assert catkinpy(ros_env, "param", "set", "/new/value", "3").code == 0  # as on a master
