@@ -5,11 +5,13 @@ and parameters that accept ROS 1 typing and changes at runtime.
 Import this module FIRST in a node file (before rclpy): importing it installs
 signal handlers so that a signal arriving while rclpy and the message
 packages are still loading (a few hundred ms) ends the process with status 0
-instead of a traceback (SIGINT) or death by signal (SIGTERM).
+instead of a traceback (SIGINT) or death by signal (SIGTERM). `run` then
+hands the signals to rclpy.
 """
 
 from __future__ import annotations
 
+import os
 import signal
 import sys
 from collections.abc import Callable, Iterable
@@ -27,12 +29,16 @@ class NodeConfigError(Exception):
 
 
 def _exit_quietly(signum: int, frame: FrameType | None) -> NoReturn:
-    raise SystemExit(0)
+    # Nothing to tidy while modules load (no DDS participant yet), and an
+    # exception raised here could land in importlib's internals, which
+    # ignore it: leave at once.
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os._exit(0)
 
 
 def install_quiet_signals() -> None:
-    """SIGINT/SIGTERM → SystemExit(0). rclpy.init() later puts its own
-    handlers in front (they shut the context down, then chain to these)."""
+    """SIGINT/SIGTERM → exit 0 at once, until `run` hands signals to rclpy."""
     signal.signal(signal.SIGINT, _exit_quietly)
     signal.signal(signal.SIGTERM, _exit_quietly)
 
@@ -48,20 +54,34 @@ def run(make_node: Callable[[], Node], program: str) -> NoReturn:
     from rclpy.executors import ExternalShutdownException
     from rclpy.utilities import ok, try_shutdown
 
-    code = 0
+    # rclpy.init() installs its own handlers and chains to the ones before:
+    # give it Python's defaults (SIGINT → KeyboardInterrupt), not ours.
+    signal.signal(signal.SIGINT, signal.default_int_handler)
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
     try:
         rclpy.init(args=sys.argv)
+    except KeyboardInterrupt:
+        sys.exit(0)
     except (RuntimeError, ValueError) as error:
         first_line = (str(error).strip().splitlines() or ["invalid arguments"])[0]
         first_line = first_line.split(", at /")[0]  # drop rcl's source locations
         print(f"{program}: error: invalid arguments: {first_line}", file=sys.stderr)
         sys.exit(1)
+    def report_unless_stopping(unraisable: Any) -> None:
+        # A stop signal while rclpy builds the executor can leave a half-made
+        # one whose __del__ fails: no traceback for that once we are stopping.
+        if ok():
+            sys.__unraisablehook__(unraisable)
+
+    sys.unraisablehook = report_unless_stopping
+    node: Node | None = None
     try:
         node = make_node()
         rclpy.spin(node)
     except NodeConfigError as error:
         print(f"{program}: error: {error}", file=sys.stderr)
-        code = 1
+        try_shutdown()
+        sys.exit(1)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     except RuntimeError:
@@ -71,7 +91,24 @@ def run(make_node: Callable[[], Node], program: str) -> NoReturn:
             raise
     finally:
         try_shutdown()
-    sys.exit(code)
+    _exit_at_once(node)
+
+
+def _exit_at_once(node: Node | None) -> NoReturn:
+    """Exit 0 without the interpreter's teardown of every module, which takes
+    ~0.2 s here and over 1 s on a busy machine. The ROS side is torn down
+    first: destroying the node (the context's last) deletes the DDS
+    participant, so other nodes see it leave at once."""
+    if node is not None:
+        try:
+            node.destroy_node()  # type: ignore[no-untyped-call]
+        except RuntimeError:
+            pass
+    else:
+        sys.exit(0)  # something half-made may hold a participant: the slow, full exit
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os._exit(0)
 
 
 def declare(node: Node, name: str, default: Any, description: str) -> Any:
