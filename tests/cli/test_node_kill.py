@@ -124,3 +124,16 @@ def test_kill_needs_a_name(ros_env: dict[str, str]) -> None:
     result = catkinpy(ros_env, "node", "kill")
     assert result.code == 2
     assert "name the nodes to kill, or give -a" in result.err
+
+
+def test_kill_a_node_started_by_catkinpy_run(
+    procs: ProcessGroup, graph: GraphProbe, ros_env: dict[str, str]
+) -> None:
+    # `catkinpy run` execs the node: the process it started is the node's.
+    run = procs.start(
+        [sys.executable, "-m", "catkinpy", "run", "astra_launch", "camera", "_rate:=5.0"]
+    )
+    graph.wait_for_node("/camera", timeout=30)
+    result = catkinpy(ros_env, "node", "kill", "camera")
+    assert (result.code, result.out) == (0, "killing /camera\nkilled\n"), result.err
+    assert run.wait(timeout=5) == 0
