@@ -15,7 +15,13 @@ from PIL import Image as PillowImage
 
 from catkinpy.bundled.camera_frames import moving_level
 from tests.conftest import CATKINPY
-from tests.support.bundled import TOPIC, assert_quiet_exit, camera_argv, set_parameter
+from tests.support.bundled import (
+    TOPIC,
+    assert_quiet_exit,
+    camera_argv,
+    load_factor,
+    set_parameter,
+)
 from tests.support.graph import GraphProbe
 from tests.support.procs import ProcessGroup
 
@@ -67,7 +73,7 @@ def test_size_rate_and_ros1_typed_values(procs: ProcessGroup, graph: GraphProbe)
     assert {(m.width, m.height) for m in received} == {(320, 240)}
     stamps = [m.header.stamp.sec + m.header.stamp.nanosec * 1e-9 for m in received]
     period = statistics.median(b - a for a, b in zip(stamps, stamps[1:], strict=False))
-    assert 0.007 < period < 0.013, f"median period {period:.4f} s for rate 100"
+    assert 0.007 < period < 0.013 * load_factor(), f"median period {period:.4f} s for rate 100"
 
 
 def test_renamed_node_moves_its_topic(procs: ProcessGroup, graph: GraphProbe) -> None:

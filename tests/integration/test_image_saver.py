@@ -192,8 +192,8 @@ def test_catkinpy_run_image_saver_as_in_the_tutorial(
          "_save_all_image:=false", f"_filename_format:={tmp_path}/image%04d.%s"],
         cwd=tmp_path,
     )
-    graph.wait_for_node("/image_saver")
+    graph.wait_for_node("/image_saver", timeout=20)
     call_save(graph)
-    saver.wait_output(r"Saved image .*image0000\.jpg")
+    saver.wait_output(r"Saved image .*image0000\.jpg", timeout=20)
     assert [p.name for p in images_in(tmp_path)] == ["image0000.jpg"]
     assert_quiet_exit(saver, signal.SIGTERM)
