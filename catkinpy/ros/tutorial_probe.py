@@ -9,6 +9,7 @@ JSON request a line on stdin and answers each with one JSON line on stdout:
     {"op": "topic", "name": "/example_node/brightness", "type": "std_msgs/msg/UInt8",
      "timeout": 5}
     {"op": "param", "node": "/example_node", "name": "print_brightness", "timeout": 3}
+    {"op": "set_param", "node": "/example_node", "name": "print_brightness", "value": true}
     {"op": "call", "name": "/example_node/saved_images", "type": "std_srvs/srv/Trigger",
      "timeout": 5}
 
@@ -133,6 +134,19 @@ class Probe:
             return {"ok": False, "error": "no answer"}
         return {"ok": True, "value": parameter_value_to_python(reply.values[0])}
 
+    def set_param(self, node: str, name: str, value: Any, timeout: float) -> dict[str, Any]:
+        from rcl_interfaces.srv import SetParameters
+        from rclpy import parameter as parameters
+
+        make: Any = parameters.Parameter  # untyped in rclpy
+        parameter = make(name, value=value).to_parameter_msg()
+        request = SetParameters.Request(parameters=[parameter])
+        reply = self._call(f"{node}/set_parameters", SetParameters, timeout, request)
+        if reply is None or not reply.results:
+            return {"ok": False, "error": "no parameter services"}
+        result = reply.results[0]
+        return {"ok": bool(result.successful), "error": result.reason or None}
+
     def _call(self, name: str, srv: Any, timeout: float, request: Any = None) -> Any:
         client = self.node.create_client(srv, name)
         try:
@@ -163,6 +177,8 @@ class Probe:
             return self.topic(request["name"], request["type"], timeout)
         if op == "param":
             return self.param(request["node"], request["name"], timeout)
+        if op == "set_param":
+            return self.set_param(request["node"], request["name"], request["value"], timeout)
         if op == "call":
             return self.call(request["name"], request["type"], timeout)
         return {"ok": False, "error": f"unknown op {op!r}"}

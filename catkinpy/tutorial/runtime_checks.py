@@ -170,6 +170,29 @@ def check_parameter(check: Check, ctx: RunContext) -> CheckResult:
     return CheckResult(True, label)
 
 
+def check_param_changes_output(check: Check, ctx: RunContext) -> CheckResult:
+    name = check.args["name"]
+    value = check.args.get("value", True)
+    pattern = check.args.get("pattern", r"Brightness: (\d+)")
+    shown = str(value).lower() if isinstance(value, bool) else str(value)
+    command = f"catkinpy param set {ctx.node_name}/{name} {shown}"
+    label = f'after {command} the node prints "{readable(pattern)}"'
+    before = len(ctx.node.output())
+    answer = ctx.session.ask("set_param", node=ctx.node_name, name=name, value=value)
+    if not answer.get("ok"):
+        hint = f"setting it failed ({answer.get('error')}): declare {name} as in the step's text"
+        return CheckResult(False, label, check.hint or trouble_first(ctx, hint))
+    regex = re.compile(pattern, re.MULTILINE)
+    if _wait(lambda: regex.search(ctx.node.output()[before:]), PRINT_TIMEOUT):
+        return CheckResult(True, label)
+    hint = (
+        f"nothing printed within {PRINT_TIMEOUT:.0f} s: read the parameter in the image "
+        f'callback (self.get_parameter("{name}").value), not once in the constructor, so '
+        "a change while the node runs takes effect"
+    )
+    return CheckResult(False, label, check.hint or trouble_first(ctx, hint))
+
+
 def check_topic(check: Check, ctx: RunContext) -> CheckResult:
     name, kind = check.args["name"], check.args["type"]
     timeout = float(check.args.get("timeout", TOPIC_TIMEOUT))
@@ -273,6 +296,7 @@ RUNTIME_CHECKS: dict[str, Callable[[Check, RunContext], CheckResult]] = {
     "prints": check_prints,
     "silent_by_default": check_silent,
     "parameter": check_parameter,
+    "param_changes_output": check_param_changes_output,
     "topic": check_topic,
     "images_saved": check_images_saved,
     "service": check_service,

@@ -59,6 +59,7 @@ KINDS: dict[str, CheckKind] = {
     "prints": _kind("pattern", "equals", runtime=True),
     "silent_by_default": _kind("pattern", "seconds", shorthand="pattern", runtime=True),
     "parameter": _kind("name", "default", shorthand="name", runtime=True),
+    "param_changes_output": _kind("name", "value pattern", shorthand="name", runtime=True),
     "topic": _kind("name type", "equals timeout", runtime=True),
     "images_saved": _kind("min", "timeout", runtime=True),
     "service": _kind("name type", "message success", runtime=True),

@@ -85,6 +85,16 @@ BROKEN: dict[str, tuple[str, Callable[[Path], None], str, str]] = {
         "prints no",
         "print only when",
     ),
+    "parameter read only once": (
+        "05_param",
+        lambda ws: _edit_node(
+            ws, 'if not bool(self.get_parameter("print_brightness").value):',
+            'if not self.__dict__.setdefault("print_b", '
+            'bool(self.get_parameter("print_brightness").value)):',
+        ),
+        "after catkinpy param set /example_node/print_brightness true",
+        "not once in the constructor",
+    ),
     "wrong message type": (
         "06_publish",
         lambda ws: _edit_node(ws, "UInt8", "Int32"),

@@ -9,6 +9,7 @@ checks:
   - node_in_graph: {run: [tutorial_pkg, tutorial_pkg_node], name: /example_node}
   - parameter: {name: print_brightness, default: false}
   - silent_by_default: {pattern: "Brightness:"}
+  - param_changes_output: {name: print_brightness, value: true, pattern: "Brightness: (\\d+)"}
   - prints:
       pattern: "Brightness: (\\d+)"
       equals: camera_brightness
