@@ -4,6 +4,7 @@ file names, encodings, unwritable folders and bad parameters."""
 
 from __future__ import annotations
 
+import os
 import re
 import signal
 import subprocess
@@ -45,6 +46,9 @@ def test_saves_every_frame_with_the_default_name(
         assert image.size == (640, 480)
         assert abs(numpy.asarray(image).mean() - 77) < 1
     assert not [p for p in tmp_path.iterdir() if p.name.startswith(".")], "temporary files left"
+    umask = os.umask(0)
+    os.umask(umask)
+    assert (tmp_path / "left0000.jpg").stat().st_mode & 0o777 == 0o666 & ~umask
     assert_quiet_exit(saver, signal.SIGTERM)
 
 

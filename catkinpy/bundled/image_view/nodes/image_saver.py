@@ -25,6 +25,7 @@ once and the node keeps running.
 from catkinpy.bundled import node_support  # noqa: I001 (first: quiet signals while loading)
 
 import io
+import os
 import re
 import time
 from pathlib import Path
@@ -156,12 +157,23 @@ def write_problem(error: OSError) -> str:
     return error.strerror or str(error)
 
 
+def _file_mode() -> int:
+    """The mode a plain open() would give a new file (0o666 less the umask);
+    the temporary file of atomic_write is private (0o600) until renamed."""
+    umask = os.umask(0)
+    os.umask(umask)
+    return 0o666 & ~umask
+
+
+FILE_MODE = _file_mode()
+
+
 def write_image(path: Path, picture: PillowImage.Image, file_format: str) -> None:
     """Encode first, then write through a temporary file and a rename."""
     buffer = io.BytesIO()
     options = {"quality": JPEG_QUALITY} if file_format == "JPEG" else {}
     picture.save(buffer, format=file_format, **options)
-    atomic_write(path, buffer.getvalue())
+    atomic_write(path, buffer.getvalue(), mode=FILE_MODE)
 
 
 def main() -> None:
