@@ -189,7 +189,9 @@ def _first_open_step(workspace: Path, run: bool) -> Step | None:
         if results is None:
             if not run:
                 return step
+            typer.echo(f"Checking {step.id} ...", nl=False)
             results = _check(step, workspace)
+            typer.echo(" ✓" if all(result.ok for result in results) else " ✗")
         if not all(result.ok for result in results):
             return step
     return None

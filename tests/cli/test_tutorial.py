@@ -136,8 +136,14 @@ def test_next_names_the_first_open_step(
     assert run(["tutorial", "next"]) == 0
     out, _ = capsys.readouterr()
     # steps 1 and 2 pass; step 3's check fails at once (no node file yet)
-    assert out.startswith("Next step: 03_first_node: Write your first node\n")
+    assert out.startswith(
+        "Checking 01_workspace ... ✓\nChecking 02_package ... ✓\nChecking 03_first_node ... ✗\n"
+        "Next step: 03_first_node: Write your first node\n"
+    )
     assert "catkinpy tutorial apply 3" in out
+    # the results are cached: asking again checks nothing
+    assert run(["tutorial", "next"]) == 0
+    assert capsys.readouterr()[0].startswith("Next step: 03_first_node")
 
 
 @pytest.mark.ros
