@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import os
 import re
+import resource
 import signal
 import statistics
 import subprocess
@@ -56,14 +57,31 @@ def _start_graph() -> list[subprocess.Popen[bytes]]:
     ]
 
 
+def _children_cpu() -> float:
+    usage = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return usage.ru_utime + usage.ru_stime
+
+
+CPU: list[float] = []  # CPU seconds of each _timed run: wall time also measures the neighbours
+
+
 def _timed(args: list[str]) -> tuple[float, str]:
+    cpu = _children_cpu()
     started = time.perf_counter()
     done = subprocess.run([*catkinpy_argv(), *args], env=_env(), capture_output=True, text=True,
                           timeout=60)
     took = time.perf_counter() - started
+    CPU.append(_children_cpu() - cpu)
     if done.returncode != 0:
         raise RuntimeError(f"catkinpy {' '.join(args)} failed: {done.stderr}")
     return took, done.stdout
+
+
+def _median_of(args: list[str], runs: int) -> tuple[float, float]:
+    """(median wall, median CPU) seconds of `runs` runs."""
+    del CPU[:]
+    walls = [_timed(args)[0] for _ in range(runs)]
+    return statistics.median(walls), statistics.median(CPU)
 
 
 def _wait_for_graph() -> None:
@@ -101,16 +119,17 @@ def run() -> list[Result]:
     procs = _start_graph()
     try:
         _wait_for_graph()
+        del CPU[:]
         lists = [_timed(["node", "list"]) for _ in range(runs)]
         times = [t for t, _ in lists]
+        list_cpu = statistics.median(CPU)
         complete = sum(1 for _, out in lists if out.split() == EXPECTED)
         others = {
             "topic list": ["topic", "list"],
             "topic echo -n 1 /counter": ["topic", "echo", "-n", "1", "/counter"],
             "service call saved_images": ["service", "call", "/server/saved_images"],
         }
-        medians = {name: statistics.median(_timed(args)[0] for _ in range(10))
-                   for name, args in others.items()}
+        medians = {name: _median_of(args, 10) for name, args in others.items()}
         rates = _hz_rates()
     finally:
         for proc in procs:
@@ -123,12 +142,16 @@ def run() -> list[Result]:
                 proc.wait(timeout=5)
             except subprocess.TimeoutExpired:
                 os.killpg(proc.pid, signal.SIGKILL)
-    note = f"complete {complete}/{runs}"
+    ordered = sorted(times)
+    note = (f"complete {complete}/{runs}; p90 {ordered[int(0.9 * (runs - 1))]:.3f} s; "
+            f"median cpu {list_cpu * 1000:.0f} ms")
     results = [
-        Result("node list (median of runs)", statistics.median(times), note=note),
+        Result("node list (median of runs)", statistics.median(times), list_cpu, note=note),
         Result("node list (max of runs)", max(times), limit=1.0, note=note),
     ]
-    results += [Result(name, seconds, note="median of 10") for name, seconds in medians.items()]
+    results += [
+        Result(name, wall, cpu, note="median of 10") for name, (wall, cpu) in medians.items()
+    ]
     rate = statistics.median(rates) if rates else 0.0
     results.append(Result("topic hz 30 Hz camera: |rate-30|/30", abs(rate - 30.0) / 30.0,
                           limit=0.02, note=f"median rate {rate:.3f} Hz over {len(rates)} reports"))

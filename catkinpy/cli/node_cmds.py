@@ -16,7 +16,8 @@ def node_list() -> None:
     Example: catkinpy node list
     """
     with open_graph("node_list") as graph:
-        nodes = graph.settle().nodes
+        # Names only: once every local participant told its names, nothing to wait for.
+        nodes = graph.settle(quiet=0.0).nodes
     for name in nodes:
         print(name)
 

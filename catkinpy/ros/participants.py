@@ -35,4 +35,9 @@ def local_participants(domain_id: int) -> int | None:
 
 
 def localhost_only() -> bool:
-    return os.environ.get("ROS_AUTOMATIC_DISCOVERY_RANGE", "").upper() == "LOCALHOST"
+    """Whether discovery stays on this machine (so the port count is the
+    whole graph): ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST, or the older
+    ROS_LOCALHOST_ONLY=1 that Jazzy still honours."""
+    if os.environ.get("ROS_AUTOMATIC_DISCOVERY_RANGE", "").upper() == "LOCALHOST":
+        return True
+    return os.environ.get("ROS_LOCALHOST_ONLY", "") == "1"

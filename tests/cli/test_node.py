@@ -80,3 +80,17 @@ def test_node_ping_unknown_node(ros_env: dict[str, str]) -> None:
     assert result.code == 1
     assert "catkinpy node ping: error: unknown node [/nobody]" in result.err
     assert "Traceback" not in result.err
+
+
+def test_local_participants_counts_live_processes(
+    procs: ProcessGroup, graph: GraphProbe, ros_env: dict[str, str]
+) -> None:
+    """The settle-wait's completeness signal: RTPS ports bound per participant."""
+    from catkinpy.ros.participants import local_participants
+
+    domain = int(ros_env["ROS_DOMAIN_ID"])
+    assert local_participants(domain) == 1  # the test's own probe
+    talker = start_talker(procs)
+    assert local_participants(domain) == 2
+    talker.stop()
+    assert local_participants(domain) == 1
