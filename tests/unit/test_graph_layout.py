@@ -93,13 +93,13 @@ def _check_layout(model: GraphModel, drawing: Layout) -> None:
         assert len(edge.points) >= 2
         # Between columns an edge bends; inside a column it runs straight and
         # must not cross any box but its own two ends.
-        others = [b for k, b in boxes.items() if k not in (edge.source, edge.target)]
+        others = [o for k, o in boxes.items() if k not in (edge.source, edge.target)]
         for (x0, y0), (x1, y1) in zip(edge.points, edge.points[1:], strict=False):
             if abs(y0 - y1) < 0.01:
                 low, high = sorted((x0, x1))
-                for b in others:
-                    hit = b.top < y0 < b.bottom and low < b.right and b.left < high
-                    assert not hit, f"{edge.source}->{edge.target} crosses {b.vertex.id}"
+                for other in others:
+                    hit = other.top < y0 < other.bottom and low < other.right and other.left < high
+                    assert not hit, f"{edge.source}->{edge.target} crosses {other.vertex.id}"
 
 
 def test_tutorial_layout_ranks_flow_left_to_right() -> None:
