@@ -186,11 +186,15 @@ class Demo:
                 folded += 1
                 continue
             if folded:
-                self.emit(f"... ({folded} more Brightness lines)")
+                self.emit(_folded(folded))
                 folded = 0
             self.emit(line)
         if folded:
-            self.emit(f"... ({folded} more Brightness lines)")
+            self.emit(_folded(folded))
+
+
+def _folded(count: int) -> str:
+    return f"... ({count} more Brightness line{'' if count == 1 else 's'})"
 
 
 def run_demo(emit: Emit, home: Path | None = None) -> DemoResult:
