@@ -9,8 +9,10 @@ publishes /rosout and /parameter_events. So the pid is known modulo 65536,
 and the host by its id. The process is then looked for in /proc, and only
 signalled when exactly one process fits: pid matching, owned by us, a
 Python interpreter running with the ROS wheels' environment on our
-ROS_DOMAIN_ID. Anything else is refused, so an unrelated process is never
-signalled. Verified against real node processes with known pids.
+ROS_DOMAIN_ID, holding a UDP socket on that domain's RTPS ports (seen
+through /proc/PID/fd and /proc/net/udp). Anything else is refused, so an
+unrelated process is never signalled. Verified against real node processes
+with known pids.
 """
 
 from __future__ import annotations
@@ -63,10 +65,47 @@ def _environ(pid: int) -> dict[str, str] | None:
     return {k.decode(errors="replace"): v.decode(errors="replace") for k, v in pairs}
 
 
+def _domain_socket_inodes(domain: str) -> set[str] | None:
+    """Inodes of the UDP sockets bound to `domain`'s RTPS ports (7400 +
+    250 * domain, the next 250 ports: every participant of the domain binds
+    some); None when that cannot be read."""
+    try:
+        base = 7400 + 250 * int(domain)
+    except ValueError:
+        return None
+    inodes: set[str] = set()
+    readable = False
+    for table in ("/proc/net/udp", "/proc/net/udp6"):
+        raw = _read(PROC / "net" / table.rsplit("/", 1)[-1])
+        if raw is None:
+            continue
+        readable = True
+        for line in raw.decode(errors="replace").splitlines()[1:]:
+            fields = line.split()
+            if len(fields) > 9 and base <= int(fields[1].rsplit(":", 1)[1], 16) < base + 250:
+                inodes.add(fields[9])
+    return inodes if readable else None
+
+
+def holds_domain_socket(pid: int, domain: str) -> bool | None:
+    """Whether process `pid` has a socket bound to `domain`'s RTPS ports,
+    i.e. runs a DDS participant there; None when that cannot be told."""
+    inodes = _domain_socket_inodes(domain)
+    if inodes is None:
+        return None
+    try:
+        links = [os.readlink(fd) for fd in (PROC / str(pid) / "fd").iterdir()]
+    except OSError:
+        return None
+    held = {link[8:-1] for link in links if link.startswith("socket:[")}
+    return bool(held & inodes)
+
+
 def is_node_process(pid: int, domain: str) -> bool:
     """Whether `pid` looks like a ROS node of this installation on `domain`:
     a python interpreter whose environment has the ROS wheels' bootstrap
-    flag and the same ROS_DOMAIN_ID (unset counts as 0)."""
+    flag and the same ROS_DOMAIN_ID (unset counts as 0), holding a socket
+    on that domain's RTPS ports (where the system lets us see sockets)."""
     cmdline = _read(PROC / str(pid) / "cmdline")
     if not cmdline:
         return False
@@ -76,7 +115,9 @@ def is_node_process(pid: int, domain: str) -> bool:
     env = _environ(pid)
     if env is None or env.get(BOOTSTRAP_VAR) != "1":
         return False
-    return (env.get("ROS_DOMAIN_ID") or "0") == domain
+    if (env.get("ROS_DOMAIN_ID") or "0") != domain:
+        return False
+    return holds_domain_socket(pid, domain) is not False
 
 
 def candidate_pids(low_bits: int, domain: str, exclude: int) -> list[int]:

@@ -107,7 +107,15 @@ def test_only_python_node_processes_are_candidates(ros_env: dict[str, str]) -> N
         [sys.executable, "-c", "import time; time.sleep(30)"],
         env={"PATH": "/usr/bin:/bin", "ROS_DOMAIN_ID": domain},
     )
+    # The nodes' own environment, but no DDS participant: not a node either.
+    lookalike = subprocess.Popen(
+        [sys.executable, "-c", "print('ready', flush=True); import time; time.sleep(30)"],
+        env=ros_env,
+        stdout=subprocess.PIPE,
+    )
     try:
+        assert lookalike.stdout is not None and lookalike.stdout.readline() == b"ready\n"
+        assert not is_node_process(lookalike.pid, domain)
         wait_for(lambda: os.path.exists(f"/proc/{plain.pid}/environ"), 5)
         assert candidate_pids(sleeper.pid & 0xFFFF, domain, exclude=0) == []
         assert not is_node_process(sleeper.pid, domain)  # not python
@@ -115,7 +123,7 @@ def test_only_python_node_processes_are_candidates(ros_env: dict[str, str]) -> N
         assert not is_node_process(os.getpid(), "no-such-domain")
         assert not is_node_process(2**22 + 1, domain)  # no such process
     finally:
-        for proc in (sleeper, plain):
+        for proc in (sleeper, plain, lookalike):
             proc.kill()
             proc.wait()
 
