@@ -173,3 +173,21 @@ def test_watch_reruns_the_check_when_a_file_is_saved(
     os.killpg(watch.pid, signal.SIGINT)
     assert watch.wait(timeout=10) == 0
     assert re.search(r"^Stopped watching\.$", watch.output(), re.MULTILINE)
+
+
+def test_reading_and_applying_steps_never_loads_rclpy(learner: Path) -> None:
+    code = (
+        "import sys\n"
+        "from catkinpy.cli.app import run\n"
+        "for argv in (['tutorial', 'list'], ['tutorial', 'show', '8'], "
+        "['tutorial', 'apply', '8'], ['tutorial', 'check', '2']):\n"
+        "    run(argv)\n"
+        "print(sorted(m for m in sys.modules if m.split('.')[0] in "
+        "('rclpy', 'std_msgs', 'sensor_msgs', 'std_srvs')), file=sys.stderr)\n"
+    )
+    done = subprocess.run(
+        [sys.executable, "-c", code], cwd=learner, env={**os.environ, "HOME": str(learner)},
+        capture_output=True, text=True, timeout=60,
+    )  # fmt: skip
+    assert done.returncode == 0, done.stderr
+    assert done.stderr.strip().splitlines()[-1] == "[]"
