@@ -230,3 +230,37 @@ def test_echo_noarr_of_the_bundled_camera(procs: ProcessGroup, graph: GraphProbe
     assert doc["data"] == "<array type: uint8, length: 921600>"
     info = catkinpy(ros_env, "node", "info", "/camera")
     assert " * /camera/rgb/image_raw [sensor_msgs/Image]\n" in info.out
+
+
+def test_latched_pub_reaches_a_late_echo_and_ctrl_c_is_quiet(ros_env: dict[str, str]) -> None:
+    pub = subprocess.Popen(
+        [*CATKINPY, "topic", "pub", "/latched", "std_msgs/String", "data: hi there"],
+        env=ros_env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+        start_new_session=True,
+    )
+    try:
+        assert pub.stdout is not None
+        assert pub.stdout.readline() == (
+            "publishing and latching message. Press ctrl-C to terminate\n"
+        )
+        echo = catkinpy(ros_env, "topic", "echo", "-n", "1", "/latched")
+        assert (echo.code, echo.out) == (0, 'data: "hi there"\n---\n'), echo.err
+    finally:
+        pub.send_signal(2)
+        _, err = pub.communicate(timeout=10)
+    assert pub.returncode == 130
+    assert err == ""
+
+
+@pytest.mark.parametrize("verb", ["hz", "bw"])
+def test_rate_verbs_without_publisher_fail_after_the_timeout(
+    ros_env: dict[str, str], verb: str
+) -> None:
+    result = catkinpy(ros_env, "topic", verb, "--timeout", "1", "/nothing")
+    assert (result.code, result.out) == (1, "")
+    assert result.err.splitlines() == [
+        "WARNING: topic [/nothing] does not appear to be published yet",
+        f"catkinpy topic {verb}: error: unknown topic [/nothing]: nothing published it "
+        "within 1.0 s",
+        "hint: start the node that publishes it",
+    ]
