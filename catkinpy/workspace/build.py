@@ -79,15 +79,19 @@ class MakeReporter(Protocol):
     def order(self, names: Sequence[str]) -> None:
         """The packages about to be processed, in topological order."""
 
-    def checked(self, name: str, step: int, steps: int) -> None: ...
+    def checked(self, name: str, step: int, steps: int) -> None:
+        """Package `name` passed its checks (step `step` of `steps`)."""
 
-    def built(self, result: PackageResult, step: int, steps: int) -> None: ...
+    def built(self, result: PackageResult, step: int, steps: int) -> None:
+        """The devel space holds package `result.name`."""
 
     def note(self, text: str) -> None:
         """Something worth knowing that does not stop the build."""
 
 
 class SilentReporter:
+    """A MakeReporter that ignores everything."""
+
     def waiting(self) -> None:
         pass
 

@@ -13,15 +13,14 @@ make walks src/, compares fingerprints and is done (no XML parser loaded).
 
 from __future__ import annotations
 
-import hashlib
 import json
 import os
+import zlib
 from collections.abc import Iterable
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 from catkinpy import __version__
-from catkinpy.fsutil import atomic_write
 
 STATE_NAME = "catkinpy_state.json"
 STATE_FORMAT = 3
@@ -94,6 +93,9 @@ def load_state(build_dir: Path) -> BuildState:
 
 
 def save_state(build_dir: Path, state: BuildState) -> None:
+    # fsutil pulls in tempfile: only a make that writes needs it.
+    from catkinpy.fsutil import atomic_write
+
     data = {
         "format": STATE_FORMAT,
         "environment": state.environment,
@@ -140,6 +142,27 @@ def _is_dir(entry: os.DirEntry[str]) -> bool:
         return False
 
 
+class _Digest:
+    """CRC-32 and Adler-32 of everything fed in, and its length: a 64-bit
+    change detector from zlib, which is loaded anyway (hashlib's OpenSSL
+    binding costs ~3 ms of every no-op make). Only ever compared with the
+    digest of the previous make, where a collision would need an edit that
+    keeps both checksums and the length."""
+
+    def __init__(self, data: bytes = b"") -> None:
+        self._crc = zlib.crc32(data)
+        self._adler = zlib.adler32(data)
+        self._length = len(data)
+
+    def update(self, data: bytes) -> None:
+        self._crc = zlib.crc32(data, self._crc)
+        self._adler = zlib.adler32(data, self._adler)
+        self._length += len(data)
+
+    def hexdigest(self) -> str:
+        return f"{self._crc:08x}{self._adler:08x}-{self._length}"
+
+
 def _content(path: Path) -> bytes:
     try:
         return path.read_bytes() + b"\0"
@@ -151,7 +174,7 @@ def package_fingerprint(folder: Path) -> str:
     """A digest of what `make` reads from the package in `folder`: its
     manifest files' content and each Python file's path, mtime and size
     (node sources are compiled, so an edit re-checks the package)."""
-    hasher = hashlib.sha256(str(folder).encode())
+    hasher = _Digest(str(folder).encode() + b"\0")
     hasher.update(_content(folder / "package.xml"))
     hasher.update(_content(folder / "CMakeLists.txt"))
     for root, dirs, files in os.walk(folder):
@@ -173,7 +196,7 @@ def environment_fingerprint(
     """A digest of what every package's result depends on: catkinpy's
     version, the workspace, the generated files' settings and templates, and
     the package folders (a package may appear or go)."""
-    hasher = hashlib.sha256(f"{__version__}\0{root}\0".encode())
+    hasher = _Digest(f"{__version__}\0{root}\0".encode())
     for value in settings:
         hasher.update(value.encode() + b"\0")
     for template in templates:

@@ -17,7 +17,6 @@ from collections.abc import Iterable
 from dataclasses import dataclass
 from pathlib import Path
 
-from catkinpy.fsutil import atomic_write, write_if_changed
 from catkinpy.workspace.model import Package, Workspace
 
 SETUP_TEMPLATES = {
@@ -82,6 +81,8 @@ def render_relay(package: str, executable: str, source: Path, settings: DevelSet
 
 def write_setup_files(workspace: Workspace, settings: DevelSettings) -> list[Path]:
     """Write devel/setup.* and catkin's marker files; returns those rewritten."""
+    from catkinpy.fsutil import write_if_changed  # (fsutil's tempfile: not on no-op makes)
+
     devel = workspace.devel
     written: list[Path] = []
     for name, text in render_setup_files(workspace, settings).items():
@@ -109,6 +110,8 @@ def write_package(
     executables it no longer declares. With `relays_current`, the caller
     knows the relays already hold what they would be rendered to. Returns
     the relay paths."""
+    from catkinpy.fsutil import atomic_write, write_if_changed
+
     lib = workspace.devel / "lib" / package.name
     relays: list[Path] = []
     for exe in package.executables:
