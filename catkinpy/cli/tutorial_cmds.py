@@ -175,6 +175,8 @@ def tutorial_check(step: str = typer.Argument(..., metavar="STEP", help=STEP_HEL
     chosen, _ = _step(step)
     workspace = _workspace()
     typer.echo(f"Checking step {chosen.id}: {chosen.title} (workspace {workspace})")
+    if any(check.runtime for check in chosen.spec.checks):
+        typer.echo("(building, then running your node with the simulated camera: a few seconds)")
     if not _print_results(chosen, _check(chosen, workspace)):
         raise typer.Exit(1)
 
