@@ -220,13 +220,18 @@ def check_topic(check: Check, ctx: RunContext) -> CheckResult:
         )
     else:
         close = difflib.get_close_matches(name, [t for t in topics if t != name], n=1)
-        found = f"; there is {close[0]}: a typo in the topic name?" if close else ""
         private = "~/" + name.rsplit("/", 1)[-1]
-        hint = (
-            f"no message on {name} within {timeout:.0f} s{found}: did you create the publisher "
-            f'with create_publisher({short.split("/")[-1]}, "{private}", 1) and call '
-            "publish() in the image callback?"
-        )
+        create = f'create_publisher({short.split("/")[-1]}, "{private}", 1)'
+        if close:
+            hint = (
+                f"no message on {name} within {timeout:.0f} s, but there is {close[0]}: "
+                f"a typo in the topic name? The publisher should be {create}"
+            )
+        else:
+            hint = (
+                f"no message on {name} within {timeout:.0f} s: did you create the publisher "
+                f"with {create} and call publish() in the image callback?"
+            )
     return CheckResult(False, label, check.hint or trouble_first(ctx, hint))
 
 

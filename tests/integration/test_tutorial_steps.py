@@ -105,7 +105,7 @@ BROKEN: dict[str, tuple[str, Callable[[Path], None], str, str]] = {
         "06_publish",
         lambda ws: _edit_node(ws, '"~/brightness"', '"~/brigthness"'),
         "/example_node/brightness publishes",
-        "there is /example_node/brigthness: a typo in the topic name?",
+        "but there is /example_node/brigthness: a typo in the topic name?",
     ),
     "client of the wrong service": (
         "07_service_client",
