@@ -6,8 +6,10 @@ Not a command module itself. Nothing here imports rclpy at import time:
 
 from __future__ import annotations
 
+import os
 import sys
 from collections.abc import Iterable, Iterator
+from pathlib import Path
 from typing import TYPE_CHECKING
 
 import typer
@@ -33,6 +35,25 @@ def open_graph(verb: str) -> Graph:
     return Graph(verb)
 
 
+def exit_now() -> None:
+    """End a successful graph command at once (status 0) when this process is
+    the `catkinpy` command itself: after the graph is closed, the
+    interpreter's own shutdown (Fast DDS's static teardown) takes ~0.3 s more,
+    a third of a `node list`. Never inside another program calling run()."""
+    argv0 = Path(sys.argv[0]) if sys.argv and sys.argv[0] else Path()
+    is_cli = argv0.name == "catkinpy" or (
+        argv0.name == "__main__.py" and argv0.parent.name == "catkinpy"
+    )
+    if not is_cli:
+        return
+    try:
+        sys.stdout.flush()
+        sys.stderr.flush()
+    except BrokenPipeError:
+        pass
+    os._exit(0)
+
+
 def warn(text: str) -> None:
     print(text, file=sys.stderr, flush=True)
 
@@ -54,8 +75,6 @@ def stream(chunks: Iterable[str], suffix: str = "") -> None:
 
 
 def _quiet_stdout() -> None:
-    import os
-
     devnull = os.open(os.devnull, os.O_WRONLY)
     os.dup2(devnull, sys.stdout.fileno())
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import typer
 
-from catkinpy.cli.inspect_cmds import group, open_graph
+from catkinpy.cli.inspect_cmds import exit_now, group, open_graph
 
 app = group("node", "Inspect running nodes, like rosnode.\n\nExample: catkinpy node list")
 
@@ -20,6 +20,7 @@ def node_list() -> None:
         nodes = graph.settle(quiet=0.0).nodes
     for name in nodes:
         print(name)
+    exit_now()
 
 
 def info_text(name: str, pubs: dict[str, list[str]], subs: dict[str, list[str]],
@@ -54,6 +55,7 @@ def node_info(node: str = typer.Argument(..., metavar="NODE", help="Node name.")
         found = graph.node_interfaces(fqn)
     print("-" * 80)
     print(info_text(fqn, found.publications, found.subscriptions, found.services))
+    exit_now()
 
 
 @app.command("ping")
@@ -87,6 +89,7 @@ def node_ping(
             pass
     if len(times) > 1:
         print(f"ping average: {sum(times) / len(times):f}ms")
+    exit_now()
 
 
 def register(root: typer.Typer) -> None:

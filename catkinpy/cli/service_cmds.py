@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import typer
 
-from catkinpy.cli.inspect_cmds import group, open_graph
+from catkinpy.cli.inspect_cmds import exit_now, group, open_graph
 
 app = group("service", "Inspect and call services, like rosservice.\n\n"
             "Example: catkinpy service call /tutorial_pkg_node/saved_images")
@@ -23,6 +23,7 @@ def service_list(
         serving = {s: graph.service_nodes(s, snapshot) for s in snapshot.services} if nodes else {}
     for service in sorted(snapshot.services):
         print(f"{service} {','.join(serving[service])}" if nodes else service)
+    exit_now()
 
 
 @app.command("type")
@@ -36,6 +37,7 @@ def service_type(service: str = typer.Argument(..., metavar="SERVICE")) -> None:
     with open_graph("service_type") as graph:
         _, ros2_type = graph.find_service(service)
     print(ros1_name(ros2_type))
+    exit_now()
 
 
 @app.command("info")
@@ -54,6 +56,7 @@ def service_info(service: str = typer.Argument(..., metavar="SERVICE")) -> None:
     print(f"Node: {', '.join(serving) or 'unknown'}")
     print(f"Type: {ros1_name(ros2_type)}")
     print(f"Args: {' '.join(n for n, _ in fields_of(request))}")
+    exit_now()
 
 
 @app.command("call")
@@ -79,6 +82,7 @@ def service_call(
         print(format_message(request))
         print("---")
     print(format_message(response))
+    exit_now()
 
 
 def register(root: typer.Typer) -> None:

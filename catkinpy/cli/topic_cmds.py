@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import typer
 
-from catkinpy.cli.inspect_cmds import bound, group, open_graph, stream, warn
+from catkinpy.cli.inspect_cmds import bound, exit_now, group, open_graph, stream, warn
 
 app = group("topic", "Inspect and use topics, like rostopic.\n\nExample: catkinpy topic list -v")
 
@@ -27,7 +27,7 @@ def topic_list(
     if not verbose:
         for topic in sorted(snapshot.topics):
             print(topic)
-        return
+        exit_now()
 
     def lines(index: int, noun: str) -> list[str]:
         out = []
@@ -43,6 +43,7 @@ def topic_list(
     print("\nSubscribed topics:")
     print("\n".join(lines(1, "subscriber")))
     print("")
+    exit_now()
 
 
 @app.command("type")
@@ -56,6 +57,7 @@ def topic_type(topic: str = typer.Argument(..., metavar="TOPIC")) -> None:
     with open_graph("topic_type") as graph:
         _, ros2_type = graph.find_topic(topic)
     print(ros1_name(ros2_type))
+    exit_now()
 
 
 @app.command("info")
@@ -76,6 +78,7 @@ def topic_info(topic: str = typer.Argument(..., metavar="TOPIC")) -> None:
         else:
             text += f"{title}: None\n\n"
     print(text, end="")
+    exit_now()
 
 
 @app.command("echo")
@@ -97,6 +100,7 @@ def topic_echo(
             on_waiting=warn,
         )
         stream(messages, suffix="\n---")
+    exit_now()
 
 
 @app.command("hz")
@@ -158,6 +162,8 @@ def topic_pub(
         elif once:
             print(f"publishing and latching message for {ONCE_DELAY} seconds", flush=True)
             publish_once(graph, topic, msg)
+            graph.close()
+            exit_now()
         else:
             print("publishing and latching message. Press ctrl-C to terminate", flush=True)
             publish_once(graph, topic, msg)

@@ -110,7 +110,12 @@ class Graph:
 
         self.context = Context()
         # Our own SIGINT handling: Ctrl-C is a KeyboardInterrupt the CLI turns into exit 130.
-        rclpy.init(context=self.context, signal_handler_options=SignalHandlerOptions.NO)
+        # No type description service for our node: ~100 ms less CPU per command.
+        rclpy.init(
+            args=["--ros-args", "-p", "start_type_description_service:=false"],
+            context=self.context,
+            signal_handler_options=SignalHandlerOptions.NO,
+        )
         safe_verb = "".join(c if c.isalnum() else "_" for c in verb)
         self.node: Any = rclpy.create_node(
             f"_catkinpy_{safe_verb}_{os.getpid()}",
@@ -124,6 +129,7 @@ class Graph:
         self.executor.add_node(self.node)
         self.own_name = _fqn(self.node.get_name(), self.node.get_namespace())
         self.started = time.monotonic()
+        self.closed = False
         self.domain_id: int = self.context.get_domain_id()
 
     def __enter__(self) -> Graph:
@@ -138,6 +144,10 @@ class Graph:
         self.close()
 
     def close(self) -> None:
+        """Leave the graph (once; later calls do nothing)."""
+        if self.closed:
+            return
+        self.closed = True
         try:
             self.executor.shutdown(timeout_sec=0.5)
             self.node.destroy_node()
