@@ -81,8 +81,9 @@ def check_sources_in_parallel(packages: Sequence[Package], jobs: int) -> None:
 
 
 def commented_notes(package: Package) -> list[str]:
-    """For a package without executables: the commented-out ones (the
-    tutorial's learner forgot to uncomment add_executable)."""
+    """For a package without executables: each commented-out add_executable
+    whose source exists (the tutorial's learner wrote the node but forgot to
+    uncomment its line; a package with no node yet gets no note)."""
     if package.executables:
         return []
     return [
@@ -90,6 +91,7 @@ def commented_notes(package: Package) -> list[str]:
         f"{package.path / 'CMakeLists.txt'}:{exe.line} is commented out; "
         f"uncomment it to get the node {exe.name}"
         for exe in package.commented_executables
+        if exe.source.is_file()
     ]
 
 

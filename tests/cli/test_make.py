@@ -378,6 +378,9 @@ def test_commented_add_executable_gets_a_note(ws: Path, capsys: pytest.CaptureFi
     assert "[100%] Built tutorial_pkg\n" in out
     code, out, _ = _make(capsys)
     assert code == 0 and note in out and "(unchanged)" in out
+    (ws / "src" / "tutorial_pkg" / "src" / "tutorial_pkg_node.py").unlink()
+    code, out, _ = _make(capsys)
+    assert code == 0 and "commented out" not in out  # no node written yet: no note
 
 
 def test_deleted_relay_comes_back(ws: Path, capsys: pytest.CaptureFixture[str]) -> None:
