@@ -22,6 +22,24 @@ SILENT_SECONDS = 3.0
 IMAGES_TIMEOUT = 15.0
 
 
+# Every node has these; they are never the name a learner meant to type.
+STANDARD_SUFFIXES = (
+    "/describe_parameters", "/get_parameter_types", "/get_parameters", "/list_parameters",
+    "/set_parameters", "/set_parameters_atomically", "/get_type_description",
+)  # fmt: skip
+STANDARD_TOPICS = ("/rosout", "/parameter_events")
+
+
+def close_name(name: str, candidates: list[str]) -> str | None:
+    """A name among `candidates` that looks like a typo of `name`."""
+    own = [
+        c for c in candidates
+        if c != name and c not in STANDARD_TOPICS and not c.endswith(STANDARD_SUFFIXES)
+    ]  # fmt: skip
+    close = difflib.get_close_matches(name, own, n=1, cutoff=0.8)
+    return close[0] if close else None
+
+
 @dataclass
 class RunContext:
     session: Session
@@ -102,8 +120,8 @@ def check_subscribes(check: Check, ctx: RunContext) -> CheckResult:
             f"{kind.replace('/msg/', '/')} (from {kind.split('/')[0]}.msg import ...)"
         )
     else:
-        close = difflib.get_close_matches(topic, list(subs), n=1)
-        found = f" (it subscribes to {close[0]}: a typo?)" if close else ""
+        close = close_name(topic, list(subs))
+        found = f" (it subscribes to {close}: a typo?)" if close else ""
         hint = (
             f"your node has no subscription to {topic}{found}: create it with "
             f'self.create_subscription(Image, "{topic}", self.image_callback, 10)'
@@ -219,12 +237,12 @@ def check_topic(check: Check, ctx: RunContext) -> CheckResult:
             f"{short.split('/')[-1]})"
         )
     else:
-        close = difflib.get_close_matches(name, [t for t in topics if t != name], n=1)
+        close = close_name(name, list(topics))
         private = "~/" + name.rsplit("/", 1)[-1]
         create = f'create_publisher({short.split("/")[-1]}, "{private}", 1)'
         if close:
             hint = (
-                f"no message on {name} within {timeout:.0f} s, but there is {close[0]}: "
+                f"no message on {name} within {timeout:.0f} s, but there is {close}: "
                 f"a typo in the topic name? The publisher should be {create}"
             )
         else:
@@ -275,8 +293,8 @@ def check_service(check: Check, ctx: RunContext) -> CheckResult:
                 f"{short} (from {kind.split('/')[0]}.srv import {short})"
             )
         else:
-            close = difflib.get_close_matches(name, list(services), n=1)
-            found = f" (there is {close[0]}: a typo?)" if close else ""
+            close = close_name(name, list(services))
+            found = f" (there is {close}: a typo?)" if close else ""
             hint = (
                 f"no service {name}{found}: create it in the constructor with "
                 f'self.create_service({short}, "{private}", self.saved_images_callback)'

@@ -45,3 +45,14 @@ def test_patterns_read_as_the_learner_sees_them() -> None:
     assert readable(r"Brightness: (\d+)") == "Brightness: N"
     assert readable(r"Saved images: [1-9]\d*") == "Saved images: N"
     assert readable("Brightness:") == "Brightness:"
+
+
+def test_typo_candidates_leave_out_what_every_node_has() -> None:
+    from catkinpy.tutorial.runtime_checks import close_name
+
+    services = ["/example_node/set_parameters", "/example_node/get_parameters"]
+    assert close_name("/example_node/saved_images", services) is None
+    assert close_name("/example_node/saved_images", [*services, "/example_node/saved_image"]) == (
+        "/example_node/saved_image"
+    )
+    assert close_name("/example_node/brightness", ["/rosout", "/camera/rgb/image_raw"]) is None
