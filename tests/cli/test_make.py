@@ -461,3 +461,40 @@ def test_dependency_on_an_underlay_workspace(
     code, out, err = _make(capsys)
     assert (code, err) == (0, "")
     assert "Built user" in out and "shared_lib" not in out
+
+
+@pytest.mark.timeout(120)
+def test_make_from_the_built_wheel(tmp_path: Path) -> None:
+    """The setup and relay templates ship in the wheel, and make works from it."""
+    import zipfile
+
+    repo = Path(__file__).resolve().parents[2]
+    argv = [sys.executable, "-m", "build", "--wheel", "--outdir", str(tmp_path / "dist")]
+    probe = subprocess.run([sys.executable, "-c", "import hatchling"], capture_output=True)
+    if probe.returncode == 0:
+        argv.append("--no-isolation")
+    done = subprocess.run([*argv, str(repo)], capture_output=True, text=True, timeout=110)
+    if done.returncode != 0 and probe.returncode != 0 and "hatchling" in done.stdout + done.stderr:
+        pytest.skip(f"cannot get hatchling to build the wheel:\n{done.stdout[-800:]}")
+    assert done.returncode == 0, done.stdout + done.stderr
+    (wheel,) = (tmp_path / "dist").glob("catkinpy-*.whl")
+    site = tmp_path / "site"
+    with zipfile.ZipFile(wheel) as archive:
+        names = archive.namelist()
+        archive.extractall(site)
+    for template in ("setup.sh.j2", "setup.bash.j2", "setup.zsh.j2", "relay.sh.j2"):
+        assert f"catkinpy/_data/templates/{template}" in names
+    ws = make_tree(tmp_path / "ws" / "src", TUTORIAL).parent
+    code = (
+        "import catkinpy, sys\nfrom catkinpy.cli.app import run\n"
+        "print(catkinpy.__file__)\nsys.exit(run(['make']))\n"
+    )
+    done = subprocess.run(
+        [sys.executable, "-c", code], cwd=ws, capture_output=True, text=True,
+        env=dict(os.environ, PYTHONPATH=str(site)),
+    )
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.splitlines()[0] == str(site / "catkinpy" / "__init__.py")
+    assert (ws / "devel" / "lib" / "tutorial_pkg" / "tutorial_pkg_node").is_file()
+    setup = (ws / "devel" / "setup.sh").read_text()
+    assert "generated from catkinpy/templates/setup.sh.j2" in setup
