@@ -498,3 +498,16 @@ def test_make_from_the_built_wheel(tmp_path: Path) -> None:
     assert (ws / "devel" / "lib" / "tutorial_pkg" / "tutorial_pkg_node").is_file()
     setup = (ws / "devel" / "setup.sh").read_text()
     assert "generated from catkinpy/templates/setup.sh.j2" in setup
+
+
+def test_bad_options(ws: Path, capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+    code, out, err = _make(capsys, "-j", "0")
+    assert (code, out) == (2, "")
+    assert "Invalid value for '-j' / '--jobs': Input should be greater than or equal to 1" in err
+    code, out, err = _make(capsys, "-C", str(tmp_path / "nowhere"))
+    assert (code, out) == (1, "")
+    assert err.splitlines() == [
+        f"catkinpy make: error: {tmp_path}/nowhere is not a folder",
+        "hint: pass the workspace folder with -C WS",
+    ]
+    assert not (ws / "devel").exists()
