@@ -32,20 +32,23 @@ def _error_text(error: CatkinpyError) -> str:
     return "; ".join(parts)
 
 
-def check_workspace(check: Check, ws: Path) -> CheckResult:
+def check_workspace(check: Check, ws: Path, step: Step) -> CheckResult:
     ok = (ws / "src" / "CMakeLists.txt").exists()
-    hint = f"initialise it: cd {ws / 'src'} && catkinpy init_workspace"
+    src = ws / "src"
+    hint = f"initialise it: cd {src} && catkinpy init_workspace"
+    if not src.is_dir():
+        hint = f"create it: mkdir -p {src} && cd {src} && catkinpy init_workspace"
     return CheckResult(ok, f"{ws} is an initialised workspace", None if ok else check.hint or hint)
 
 
-def check_package(check: Check, ws: Path) -> CheckResult:
+def check_package(check: Check, ws: Path, step: Step) -> CheckResult:
     name = check.args["name"]
     ok = (ws / "src" / name / "package.xml").is_file()
     hint = f"create it: cd {ws / 'src'} && catkinpy create_pkg {name} roscpp"
     return CheckResult(ok, f"package {name} exists in {ws / 'src'}", None if ok else hint)
 
 
-def check_make(check: Check, ws: Path) -> CheckResult:
+def check_make(check: Check, ws: Path, step: Step) -> CheckResult:
     from catkinpy.workspace.build import make_workspace
 
     label = "catkinpy make passes"
@@ -56,18 +59,21 @@ def check_make(check: Check, ws: Path) -> CheckResult:
     return CheckResult(True, label)
 
 
-def check_executable(check: Check, ws: Path) -> CheckResult:
+def check_executable(check: Check, ws: Path, step: Step) -> CheckResult:
     from catkinpy.workspace.cmake_lists import read_cmake_lists
 
     package, name = check.args["package"], check.args["name"]
     label = f"CMakeLists.txt of {package} declares the executable {name}"
     cmake = ws / "src" / package / "CMakeLists.txt"
+    if not cmake.is_file():
+        hint = f"there is no {cmake}: create the package first (catkinpy tutorial show 2)"
+        return CheckResult(False, label, hint)
     try:
         info = read_cmake_lists(cmake)
     except CatkinpyError as error:
         return CheckResult(False, label, _error_text(error))
-    except OSError:
-        return CheckResult(False, label, f"{cmake} is missing: create the package first")
+    except OSError as error:
+        return CheckResult(False, label, f"cannot read {cmake}: {error.strerror or error}")
     for exe in info.executables:
         if exe.name == name:
             if not exe.source.is_file():
@@ -85,7 +91,7 @@ def check_executable(check: Check, ws: Path) -> CheckResult:
     return CheckResult(False, label, check.hint or hint)
 
 
-def check_launch_file(check: Check, ws: Path) -> CheckResult:
+def check_launch_file(check: Check, ws: Path, step: Step) -> CheckResult:
     from catkinpy.launch.loader import load_launch
     from catkinpy.workspace.index import find_package
 
@@ -97,7 +103,10 @@ def check_launch_file(check: Check, ws: Path) -> CheckResult:
     if expected:
         label += f" and starts {', '.join(expected)}"
     if not path.is_file():
-        hint = f"save it as {path} (its text is in `catkinpy tutorial show`)"
+        hint = (
+            f"save it as {path} (`catkinpy tutorial show {step.number}` has its text, "
+            f"`catkinpy tutorial apply {step.number}` writes it)"
+        )
         return CheckResult(False, label, check.hint or hint)
     env = dict(os.environ)
     env["ROS_PACKAGE_PATH"] = str(ws / "src")
@@ -119,7 +128,7 @@ def check_launch_file(check: Check, ws: Path) -> CheckResult:
     return CheckResult(True, label)
 
 
-STATIC_CHECKS: dict[str, Callable[[Check, Path], CheckResult]] = {
+STATIC_CHECKS: dict[str, Callable[[Check, Path, Step], CheckResult]] = {
     "workspace_initialised": check_workspace,
     "package_exists": check_package,
     "make_passes": check_make,
@@ -129,7 +138,9 @@ STATIC_CHECKS: dict[str, Callable[[Check, Path], CheckResult]] = {
 
 
 def _not_run(check: Check, reason: str) -> CheckResult:
-    subject = check.args.get("name") or check.args.get("pattern") or ""
+    from catkinpy.tutorial.runtime_checks import readable
+
+    subject = check.args.get("name") or readable(check.args.get("pattern", ""))
     what = f"{check.kind.replace('_', ' ')} {subject}".strip()
     return CheckResult(False, f"{what} (not checked)", reason)
 
@@ -183,7 +194,7 @@ def run_checks(
         if check.runtime:
             runtime.append((index, check))
             continue
-        result = STATIC_CHECKS[check.kind](check, workspace)
+        result = STATIC_CHECKS[check.kind](check, workspace, step)
         results[index] = result
         if not result.ok and check.kind in ("make_passes", "executable", "package_exists"):
             blocked = blocked or f"fix the failing check '{result.label}' first"
