@@ -7,7 +7,8 @@ written, so a failing make leaves devel/ as it was. One make at a time holds
 the workspace lock (build_lock.py); build/catkinpy_state.json makes an
 unchanged package a no-op (build_state.py).
 
-This module never prints: progress goes to a MakeReporter.
+This module never prints: progress goes to a MakeReporter (build_report.py,
+whose names are re-exported here).
 """
 
 from __future__ import annotations
@@ -15,9 +16,7 @@ from __future__ import annotations
 import os
 import time
 from collections.abc import Sequence
-from dataclasses import dataclass
 from pathlib import Path
-from typing import Protocol
 
 from catkinpy.errors import BuildError
 from catkinpy.workspace.build_checks import (
@@ -29,6 +28,13 @@ from catkinpy.workspace.build_checks import (
     select,
 )
 from catkinpy.workspace.build_lock import build_lock
+from catkinpy.workspace.build_report import (
+    MakeOptions,
+    MakeReporter,
+    MakeResult,
+    PackageResult,
+    SilentReporter,
+)
 from catkinpy.workspace.build_state import (
     BuildState,
     PackageRecord,
@@ -41,71 +47,14 @@ from catkinpy.workspace.build_state import (
 from catkinpy.workspace.devel_space import RELAY_TEMPLATE, SETUP_TEMPLATES, DevelSettings
 from catkinpy.workspace.model import TOPLEVEL_MARKER, Package, Workspace
 
-
-@dataclass(frozen=True)
-class MakeOptions:
-    jobs: int | None = None  # None: one per CPU, like catkin_make's -jN
-    pkgs: tuple[str, ...] = ()  # --pkg: only these
-    only_pkg_with_deps: tuple[str, ...] = ()  # these and what they depend on
-    force: bool = False  # check and write every package again
-
-
-@dataclass(frozen=True)
-class PackageResult:
-    name: str
-    unchanged: bool
-    executables: tuple[str, ...]
-    relays: tuple[Path, ...]
-
-
-@dataclass(frozen=True)
-class MakeResult:
-    workspace: Workspace
-    packages: tuple[PackageResult, ...]
-    seconds: float
-    initialised: bool  # src/ got its toplevel marker during this make
-
-    @property
-    def unchanged(self) -> int:
-        return sum(1 for result in self.packages if result.unchanged)
-
-
-class MakeReporter(Protocol):
-    """What `make` tells its caller while it runs (the CLI prints it)."""
-
-    def waiting(self) -> None:
-        """Another make holds the workspace lock; this one waits."""
-
-    def order(self, names: Sequence[str]) -> None:
-        """The packages about to be processed, in topological order."""
-
-    def checked(self, name: str, step: int, steps: int) -> None:
-        """Package `name` passed its checks (step `step` of `steps`)."""
-
-    def built(self, result: PackageResult, step: int, steps: int) -> None:
-        """The devel space holds package `result.name`."""
-
-    def note(self, text: str) -> None:
-        """Something worth knowing that does not stop the build."""
-
-
-class SilentReporter:
-    """A MakeReporter that ignores everything."""
-
-    def waiting(self) -> None:
-        pass
-
-    def order(self, names: Sequence[str]) -> None:
-        pass
-
-    def checked(self, name: str, step: int, steps: int) -> None:
-        pass
-
-    def built(self, result: PackageResult, step: int, steps: int) -> None:
-        pass
-
-    def note(self, text: str) -> None:
-        pass
+__all__ = [
+    "MakeOptions",
+    "MakeReporter",
+    "MakeResult",
+    "PackageResult",
+    "SilentReporter",
+    "make_workspace",
+]
 
 
 def _ensure_initialised(src: Path) -> bool:
