@@ -110,8 +110,14 @@ def _make_locked(
         _generator_files(),
         folders,
     )
-    fingerprints = {str(folder): package_fingerprint(folder) for folder in folders}
     state = load_state(workspace.build)
+    # Each package's executables as the last make saw them: if its
+    # CMakeLists.txt is unchanged, they still are.
+    sources = {record.folder: record.sources for record in state.packages.values()}
+    fingerprints = {
+        str(folder): package_fingerprint(folder, sources.get(str(folder), ()))
+        for folder in folders
+    }
     if not (options.force or options.pkgs or options.only_pkg_with_deps):
         unchanged = _unchanged_workspace(workspace, state, environment, fingerprints)
         if unchanged is not None:
@@ -183,9 +189,14 @@ def _make_changed(
     selected = select(everything, options.pkgs, options.only_pkg_with_deps)
     reporter.order([pkg.name for pkg in selected])
 
+    recorded = {record.folder: record.sources for record in state.packages.values()}
+
     def fingerprint(pkg: Package) -> str:
+        sources = _sources(pkg)
         found = fingerprints.get(str(pkg.path))
-        return found if found is not None else package_fingerprint(pkg.path)
+        if found is not None and recorded.get(str(pkg.path), ()) == sources:
+            return found
+        return package_fingerprint(pkg.path, sources)
 
     changed = [
         pkg
@@ -205,7 +216,7 @@ def _make_changed(
             folder=str(pkg.path),
             fingerprint=fingerprint(pkg),
             executables=tuple(exe.name for exe in pkg.executables),
-            sources=tuple(str(exe.source.resolve()) for exe in pkg.executables),
+            sources=_sources(pkg),
             notes=tuple(commented_notes(pkg)),
         )
         for pkg in selected
@@ -256,6 +267,10 @@ def _make_changed(
     except OSError as error:
         raise _write_error(error, workspace.build, "the build space") from error
     return results
+
+
+def _sources(pkg: Package) -> tuple[str, ...]:
+    return tuple(str(exe.source.resolve()) for exe in pkg.executables)
 
 
 def _same_relays(before: PackageRecord | None, now: PackageRecord) -> bool:

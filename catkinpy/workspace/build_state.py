@@ -16,7 +16,7 @@ from __future__ import annotations
 import json
 import os
 import zlib
-from collections.abc import Iterable
+from collections.abc import Iterable, Sequence
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
@@ -24,7 +24,7 @@ from catkinpy import __version__
 
 STATE_NAME = "catkinpy_state.json"
 STATE_FORMAT = 3
-_SKIP_DIRS = {"__pycache__", ".git", "build", "devel"}
+_SKIP_DIRS = {"__pycache__", "build", "devel", "venv", "node_modules"}  # and hidden ones
 # The rules of discovery.find_package_folders (a test keeps the two equal).
 _IGNORE_MARKERS = frozenset({"CATKIN_IGNORE", "COLCON_IGNORE", "AMENT_IGNORE"})
 
@@ -170,10 +170,20 @@ def _content(path: Path) -> bytes:
         return b"<missing>\0"
 
 
-def package_fingerprint(folder: Path) -> str:
+def _stamp(path: str) -> bytes:
+    try:
+        info = os.stat(path)
+    except OSError:
+        return f"{path}\0<missing>\0".encode()
+    return f"{path}\0{info.st_mtime_ns}\0{info.st_size}\0".encode()
+
+
+def package_fingerprint(folder: Path, sources: Sequence[str] = ()) -> str:
     """A digest of what `make` reads from the package in `folder`: its
-    manifest files' content and each Python file's path, mtime and size
-    (node sources are compiled, so an edit re-checks the package)."""
+    manifest files' content, each Python file's path, mtime and size, and
+    those of its executables' `sources` (which may lack the .py suffix, as
+    `catkin_install_python(PROGRAMS scripts/talker)` allows). Node sources
+    are compiled, so an edit re-checks the package."""
     hasher = _Digest(str(folder).encode() + b"\0")
     hasher.update(_content(folder / "package.xml"))
     hasher.update(_content(folder / "CMakeLists.txt"))
@@ -181,12 +191,9 @@ def package_fingerprint(folder: Path) -> str:
         dirs[:] = sorted(d for d in dirs if d not in _SKIP_DIRS and not d.startswith("."))
         for name in sorted(files):
             if name.endswith(".py"):
-                path = os.path.join(root, name)
-                try:
-                    info = os.stat(path)
-                except OSError:
-                    continue
-                hasher.update(f"{path}\0{info.st_mtime_ns}\0{info.st_size}\0".encode())
+                hasher.update(_stamp(os.path.join(root, name)))
+    for source in sources:
+        hasher.update(b"source\0" + _stamp(source))
     return hasher.hexdigest()
 
 

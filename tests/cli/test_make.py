@@ -511,3 +511,22 @@ def test_bad_options(ws: Path, capsys: pytest.CaptureFixture[str], tmp_path: Pat
         "hint: pass the workspace folder with -C WS",
     ]
     assert not (ws / "devel").exists()
+
+
+def test_edited_script_without_suffix_is_checked_again(
+    ws: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """`catkin_install_python(PROGRAMS scripts/talker)`: a source without
+    .py still counts for incrementality."""
+    make_tree(ws / "src", {
+        **package_files("py_pkg"),
+        "py_pkg/CMakeLists.txt": "project(py_pkg)\ncatkin_install_python(PROGRAMS scripts/talker\n"
+        "  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})\n",
+        "py_pkg/scripts/talker": "#!/usr/bin/env python3\nprint('talking')\n",
+    })
+    code, out, _ = _make(capsys)
+    assert code == 0 and "Built py_pkg (1 executable: talker)" in out
+    talker = ws / "src" / "py_pkg" / "scripts" / "talker"
+    talker.write_text("#!/usr/bin/env python3\nprint('talking'\n")
+    code, _, err = _make(capsys)
+    assert code == 1 and "src/py_pkg/scripts/talker:" in err and "SyntaxError" in err
