@@ -6,6 +6,7 @@ from __future__ import annotations
 import signal
 import statistics
 import subprocess
+import time
 from pathlib import Path
 from typing import Any
 
@@ -167,3 +168,25 @@ def test_catkinpy_run_starts_the_camera_with_ros1_arguments(
     )
     assert brightness(frames(graph, 1)[0]) == 33
     assert_quiet_exit(camera, signal.SIGINT)
+
+
+@pytest.mark.parametrize("delay", [0.3, 0.45, 0.6, 0.8])
+@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM])
+def test_a_stop_signal_while_starting_ends_quietly(
+    delay: float, sig: int, ros_env: dict[str, str]
+) -> None:
+    # While modules load, while rclpy starts, while the node is created or
+    # just spinning: whenever the signal lands, exit 0 without a traceback.
+    proc = subprocess.Popen(
+        camera_argv(), env=ros_env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True
+    )
+    try:
+        time.sleep(delay)  # the moment is the point of this test, not a wait
+        proc.send_signal(sig)
+        _, err = proc.communicate(timeout=10)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+    assert proc.returncode == 0, err
+    assert "Traceback" not in err, err
