@@ -10,6 +10,8 @@ from types import ModuleType
 
 import numpy
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from PIL import Image
 
 from catkinpy.bundled.camera_frames import (
@@ -188,3 +190,31 @@ def test_filename_format_as_ros1(fmt: str, count: int, expected: str) -> None:
 def test_unusable_filename_formats(fmt: str) -> None:
     with pytest.raises(ValueError, match="filename_format"):
         image_saver_module().format_filename(fmt, 0)
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    width=st.integers(1, 9),
+    height=st.integers(1, 7),
+    pad=st.integers(0, 5),
+    encoding=st.sampled_from(["rgb8", "bgr8", "rgba8", "bgra8", "mono8", "mono16"]),
+    bigendian=st.booleans(),
+    seed=st.integers(0, 2**16),
+)
+def test_any_layout_round_trips_through_png(
+    width: int, height: int, pad: int, encoding: str, bigendian: bool, seed: int
+) -> None:
+    channels = {"rgb8": 3, "bgr8": 3, "rgba8": 4, "bgra8": 4, "mono8": 1, "mono16": 1}[encoding]
+    rng = numpy.random.default_rng(seed)
+    if encoding == "mono16":
+        pixels = rng.integers(0, 65536, (height, width), dtype=numpy.uint16)
+    else:
+        shape = (height, width, channels) if channels > 1 else (height, width)
+        pixels = rng.integers(0, 256, shape, dtype=numpy.uint8)
+    image = to_pillow(raw(encoding, pixels, bigendian=bigendian, pad=pad), encoding, "PNG")
+    # What the camera meant, in the file's own channel order (RGB/RGBA).
+    expected = {"bgr8": lambda p: p[:, :, ::-1], "bgra8": lambda p: p[:, :, [2, 1, 0, 3]]}.get(
+        encoding, lambda p: p
+    )(pixels)
+    assert image.size == (width, height)
+    assert numpy.array_equal(numpy.asarray(image), expected)
