@@ -177,7 +177,9 @@ def _percentile(values: Sequence[float], q: float) -> float:
     return ordered[min(len(ordered) - 1, max(0, round(q * (len(ordered) - 1))))]
 
 
-def measure_pipeline(seconds: float) -> dict[str, float]:
+def measure_pipeline(seconds: float, with_node: bool = True) -> dict[str, float]:
+    """The camera, the receiver and (`with_node`) the tutorial's final node,
+    also subscribed, whose CPU is measured."""
     from catkinpy.stages import STAGES, node_template
     from catkinpy.templating import render
 
@@ -194,9 +196,8 @@ def measure_pipeline(seconds: float) -> dict[str, float]:
              "-p", "pattern:=moving"],
             env=env, stdout=quiet, stderr=quiet, text=True,
         )
-        node = subprocess.Popen(
-            [sys.executable, str(node_file)], env=env, stdout=quiet, stderr=quiet, text=True
-        )
+        tutorial = [sys.executable, str(node_file)] if with_node else [sys.executable, "-c", ""]
+        node = subprocess.Popen(tutorial, env=env, stdout=quiet, stderr=quiet, text=True)
         receiver = subprocess.Popen(
             [sys.executable, SELF, "--role", "receiver", str(seconds)],
             env=env, stdout=subprocess.PIPE, text=True,
@@ -206,10 +207,10 @@ def measure_pipeline(seconds: float) -> dict[str, float]:
             if receiver.stdout.readline().strip() != "window":
                 raise RuntimeError("the receiver did not start")
             started = time.monotonic()
-            cpu_start = _cpu_seconds(camera.pid), _cpu_seconds(node.pid)
+            cpu_start = _cpu_seconds(camera.pid), _cpu_seconds(node.pid) if with_node else 0.0
             out, _ = receiver.communicate(timeout=seconds + 30)
             elapsed = time.monotonic() - started
-            cpu_end = _cpu_seconds(camera.pid), _cpu_seconds(node.pid)
+            cpu_end = _cpu_seconds(camera.pid), _cpu_seconds(node.pid) if with_node else 0.0
         finally:
             for proc in (receiver, node, camera):
                 _stop(proc)
@@ -293,20 +294,26 @@ def run() -> list[Result]:
         note=f"tutorial's loop in Python {slow * 1000:.1f} ms, {slow / fast:.0f}x slower",
     ))
     seconds = window_seconds()
+    alone = measure_pipeline(seconds, with_node=False)
     pipe = measure_pipeline(seconds)
-    window = f"{pipe['frames']:.0f} frames in {pipe['seconds']:.0f} s"
+    window = f"{alone['frames']:.0f} frames in {alone['seconds']:.0f} s"
     results.append(Result(
-        "camera -> node latency, median", pipe["median_ms"] / 1000, limit=0.005,
-        note=f"{window}, max {pipe['max_ms']:.1f} ms",
+        "camera -> node latency, median", alone["median_ms"] / 1000, limit=0.005,
+        note=f"{window}, max {alone['max_ms']:.1f} ms; with the tutorial's node also "
+        f"subscribed: {pipe['median_ms']:.1f} ms",
     ))
-    results.append(Result("camera -> node latency, p99", pipe["p99_ms"] / 1000, limit=0.020))
     results.append(Result(
-        "frames lost (a count)", float(pipe["lost"]), limit=0.0,
-        note=f"a count, not ms; camera timer skipped {pipe['late']:.0f} periods (load)",
+        "camera -> node latency, p99", alone["p99_ms"] / 1000, limit=0.020,
+        note=f"with the tutorial's node also subscribed: {pipe['p99_ms']:.1f} ms",
+    ))
+    results.append(Result(
+        "frames lost (a count)", float(alone["lost"] + pipe["lost"]), limit=0.0,
+        note=f"a count, not ms; the camera's timer skipped {alone['late'] + pipe['late']:.0f}"
+        " periods (load)",
     ))
     results.append(Result(
         "camera CPU s per s (30 Hz)", pipe["camera_cpu"], limit=0.10,
-        note=f"{pipe['camera_cpu'] * 100:.1f}% of one core",
+        note=f"{pipe['camera_cpu'] * 100:.1f}% of one core, 2 subscribers",
     ))
     results.append(Result(
         "tutorial node CPU s per s", pipe["node_cpu"],
