@@ -16,8 +16,8 @@ def node_list() -> None:
     Example: catkinpy node list
     """
     with open_graph("node_list") as graph:
-        # Names only: once every local participant told its names, nothing to wait for.
-        nodes = graph.settle(quiet=0.0).nodes
+        # Names only: once every local participant told its names, little to wait for.
+        nodes = graph.settle(quiet=0.05).nodes
     for name in nodes:
         print(name)
     exit_now()

@@ -155,6 +155,9 @@ class Graph:
             from rclpy.utilities import try_shutdown
 
             try_shutdown(context=self.context)
+            # Destroy the participant now (not at garbage collection): peers get
+            # its goodbye at once, so a quick next command does not count it.
+            self.context.destroy()
 
     # ------------------------------------------------------------ waiting
 
@@ -212,16 +215,17 @@ class Graph:
         current = self.snapshot()
         changed = time.monotonic()
         while True:
+            # Completeness first, then the snapshot it vouches for: the other
+            # order can answer with a view older than the counts.
+            complete = self._names_complete()
+            latest = self.snapshot()
             now = time.monotonic()
+            if latest.key() != current.key():
+                current, changed = latest, now
             age = now - self.started
-            if age >= deadline or (
-                age >= minimum and now - changed >= quiet and self._names_complete()
-            ):
+            if age >= deadline or (age >= minimum and now - changed >= quiet and complete):
                 return current
             self.spin(POLL)
-            latest = self.snapshot()
-            if latest.key() != current.key():
-                current, changed = latest, time.monotonic()
 
     def _names_complete(self) -> bool:
         """Whether discovery found every participant running on this host and
@@ -229,8 +233,12 @@ class Graph:
         least; ours has our node)."""
         writers = len(self.node.get_publishers_info_by_topic(DISCOVERY_TOPIC, no_mangle=True))
         expected = local_participants(self.domain_id)
-        if expected is not None and writers < expected:
-            return False
+        if expected is not None:
+            # Localhost-only, the counts must be equal: more writers than live
+            # participants means one we know of has just ended (a previous CLI
+            # run) and is still counted, so the count says nothing yet.
+            if writers < expected or (localhost_only() and writers != expected):
+                return False
         return len(self.node.get_node_names_and_namespaces()) >= writers
 
     def node_interfaces(self, fqn: str) -> NodeInterfaces:
