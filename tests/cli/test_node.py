@@ -94,3 +94,18 @@ def test_local_participants_counts_live_processes(
     assert local_participants(domain) == 2
     talker.stop()
     assert local_participants(domain) == 1
+
+
+def test_in_process_run_returns_instead_of_exiting(
+    two_nodes: None, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """The quick exit after a graph command is only for the catkinpy process
+    itself: a program calling run() (this test) gets its return value."""
+    from catkinpy.cli.app import run
+
+    assert run(["node", "list"]) == 0
+    out, err = capsys.readouterr()
+    assert {"/server", "/talker"} <= set(out.splitlines())
+    assert err == ""
+    assert run(["topic", "echo", "-n", "1", "/counter"]) == 0
+    assert capsys.readouterr().out.startswith("data: ")
