@@ -58,8 +58,10 @@ def test_kill_ends_the_node_and_nothing_else(
     result = catkinpy(ros_env, "node", "kill", "/talker")
     assert (result.code, result.out, result.err) == (0, "killing /talker\nkilled\n", "")
     assert talker.wait(timeout=5) == 0  # SIGINT: the node's quiet exit
+    # A clean exit announces the participant's end; if that datagram is lost
+    # (a loaded machine), the profile's 10 s lease still removes it.
     graph.wait_for_condition(
-        lambda: "/talker" not in graph.node_names(), timeout=5, what="/talker to leave"
+        lambda: "/talker" not in graph.node_names(), timeout=12, what="/talker to leave"
     )
     assert server.popen.poll() is None
     assert bystander.popen.poll() is None and "signalled" not in bystander.output()
