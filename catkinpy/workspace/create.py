@@ -153,6 +153,8 @@ def plan_package(request: PackageRequest, fallback: Callable[[], Person]) -> Pac
     authors = [parse_person(text, "author", known) for text in request.authors]
     if not maintainers:
         maintainers = [person()]
+    if not authors:  # the (first) maintainer, so from git unless -m says (catkin writes none)
+        authors = maintainers[:1]
 
     files: list[tuple[str, str, bool]] = [
         (

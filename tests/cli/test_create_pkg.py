@@ -160,7 +160,7 @@ def test_maintainer_defaults_to_git_identity(src: Path, capsys: pytest.CaptureFi
     assert _run(["create_pkg", "p1"], capsys)[0] == 0
     xml = (src / "p1" / "package.xml").read_text(encoding="utf-8")
     assert '<maintainer email="grace@example.com">Grace Hopper</maintainer>' in xml
-    assert "<author" not in xml.replace("<!-- <author", "")
+    assert '<author email="grace@example.com">Grace Hopper</author>' in xml
     # A name given without email takes git's email when it is the same person.
     assert _run(["create_pkg", "p2", "-m", "Grace Hopper", "-a", "Alan Turing"], capsys)[0] == 0
     xml = (src / "p2" / "package.xml").read_text(encoding="utf-8")

@@ -304,7 +304,7 @@ def test_defaults_follow_catkin(tmp_path: Path) -> None:
     assert manifest.licenses == ("TODO",)
     assert manifest.description == "The tutorial_pkg package"
     assert manifest.maintainers == (ADA,)
-    assert manifest.authors == ()
+    assert manifest.authors == (ADA,)  # no -a: the maintainer
 
 
 def test_fallback_person_is_not_asked_when_every_person_is_complete() -> None:
