@@ -41,11 +41,11 @@ from catkinpy.workspace.build_state import (
     environment_fingerprint,
     load_state,
     package_fingerprint,
-    package_folders,
     save_state,
 )
 from catkinpy.workspace.devel_space import RELAY_TEMPLATE, SETUP_TEMPLATES, DevelSettings
 from catkinpy.workspace.model import TOPLEVEL_MARKER, Package, Workspace
+from catkinpy.workspace.package_folders import find_package_folders
 
 __all__ = [
     "MakeOptions",
@@ -103,7 +103,7 @@ def make_workspace(
 def _make_locked(
     workspace: Workspace, options: MakeOptions, reporter: MakeReporter, settings: DevelSettings
 ) -> tuple[PackageResult, ...]:
-    folders = package_folders(workspace.src)
+    folders = find_package_folders(workspace.src)
     environment = environment_fingerprint(
         workspace.root,
         (settings.python, settings.catkinpy, settings.bin_dir),

@@ -25,8 +25,6 @@ from catkinpy import __version__
 STATE_NAME = "catkinpy_state.json"
 STATE_FORMAT = 3
 _SKIP_DIRS = {"__pycache__", "build", "devel", "venv", "node_modules"}  # and hidden ones
-# The rules of discovery.find_package_folders (a test keeps the two equal).
-_IGNORE_MARKERS = frozenset({"CATKIN_IGNORE", "COLCON_IGNORE", "AMENT_IGNORE"})
 
 
 @dataclass(frozen=True)
@@ -103,43 +101,6 @@ def save_state(build_dir: Path, state: BuildState) -> None:
         "packages": {name: asdict(record) for name, record in state.packages.items()},
     }
     atomic_write(build_dir / STATE_NAME, json.dumps(data, indent=1, sort_keys=True) + "\n")
-
-
-def package_folders(src: Path) -> list[Path]:
-    """The package folders below `src`, as discovery.find_package_folders
-    finds them (without loading the XML parser it imports)."""
-    found: list[Path] = []
-    seen: set[str] = set()
-    stack = [src]
-    while stack:
-        folder = stack.pop()
-        real = os.path.realpath(folder)
-        if real in seen:
-            continue
-        seen.add(real)
-        try:
-            with os.scandir(folder) as entries:
-                children = list(entries)
-        except OSError:
-            continue
-        names = {entry.name for entry in children}
-        if names & _IGNORE_MARKERS:
-            continue
-        if "package.xml" in names:
-            found.append(folder)
-            continue
-        subfolders = sorted(
-            entry.name for entry in children if not entry.name.startswith(".") and _is_dir(entry)
-        )
-        stack.extend(folder / name for name in reversed(subfolders))
-    return sorted(found)
-
-
-def _is_dir(entry: os.DirEntry[str]) -> bool:
-    try:
-        return entry.is_dir()
-    except OSError:
-        return False
 
 
 class _Digest:

@@ -1,11 +1,7 @@
 """Finding the packages of a source folder, as catkin does.
 
-Every folder below `src` (at any depth) holding a package.xml is a package,
-and catkin does not look inside a package for more. A folder holding
-CATKIN_IGNORE (or colcon's COLCON_IGNORE / AMENT_IGNORE, which catkin_pkg also
-honours) is skipped with its subtree, and so is a devel space (marked by
-`.catkin`); hidden folders are skipped. Symbolic
-links to folders are followed, each real folder visited once.
+Which folders are packages is package_folders.py's rule (catkin's: any
+depth, CATKIN_IGNORE, no packages inside packages); this module loads them.
 
 Errors: `discover_packages` reads every package before it fails, so a learner
 sees all broken files at once. One broken file raises its own PackageError
@@ -18,59 +14,15 @@ hide the others).
 
 from __future__ import annotations
 
-import os
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
 from catkinpy.errors import PackageError
 from catkinpy.workspace.cmake_lists import CMAKE_LISTS, read_cmake_lists
-from catkinpy.workspace.model import IGNORE_MARKER, Package
-from catkinpy.workspace.package_xml import MANIFEST_NAME, display_path, parse_package_xml
-
-IGNORE_MARKERS = frozenset({IGNORE_MARKER, "COLCON_IGNORE", "AMENT_IGNORE"})
-# A devel (or install) space names itself with `.catkin`; its share/PKG copies
-# of package.xml are not packages (catkin_pkg's exclude_subspaces).
-SUBSPACE_MARKER = ".catkin"
-
-
-def find_package_folders(src: Path) -> list[Path]:
-    """The package folders below `src` (or `src` itself if it is one), in
-    path order."""
-    found: list[Path] = []
-    seen: set[str] = set()
-    stack = [src]
-    while stack:
-        folder = stack.pop()
-        real = os.path.realpath(folder)
-        if real in seen:
-            continue
-        seen.add(real)
-        try:
-            with os.scandir(folder) as entries:
-                children = list(entries)
-        except OSError:  # unreadable or vanished folders are not packages
-            continue
-        names = {entry.name for entry in children}
-        if names & IGNORE_MARKERS or SUBSPACE_MARKER in names:
-            continue
-        if MANIFEST_NAME in names:
-            found.append(folder)
-            continue
-        subfolders = sorted(
-            entry.name
-            for entry in children
-            if not entry.name.startswith(".") and _is_folder(entry)
-        )
-        stack.extend(folder / name for name in reversed(subfolders))
-    return sorted(found)
-
-
-def _is_folder(entry: os.DirEntry[str]) -> bool:
-    try:
-        return entry.is_dir()
-    except OSError:
-        return False
+from catkinpy.workspace.model import Package
+from catkinpy.workspace.package_folders import MANIFEST_NAME, find_package_folders
+from catkinpy.workspace.package_xml import display_path, parse_package_xml
 
 
 def load_package(folder: Path, *, bundled: bool = False) -> Package:

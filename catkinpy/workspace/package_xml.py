@@ -29,7 +29,6 @@ from catkinpy.workspace.conditions import ConditionSyntaxError, evaluate_conditi
 from catkinpy.workspace.manifest_tags import DEPEND_TAGS, Problems, check_tags, source_line
 from catkinpy.workspace.model import Dependency, PackageManifest, Person
 
-MANIFEST_NAME = "package.xml"
 FORMATS = (1, 2, 3)
 REP_140 = "https://www.ros.org/reps/rep-0140.html"
 

@@ -12,9 +12,9 @@ from catkinpy.workspace.build_state import (
     environment_fingerprint,
     load_state,
     package_fingerprint,
-    package_folders,
     save_state,
 )
+from catkinpy.workspace.package_folders import find_package_folders
 
 
 def _package(tmp_path: Path) -> Path:
@@ -79,19 +79,18 @@ def test_state_round_trip(tmp_path: Path) -> None:
     assert not loaded.is_unchanged("env", "c", "1")
 
 
-def test_package_folders_match_discovery(tmp_path: Path) -> None:
-    """build_state walks src/ by discovery's rules without importing it."""
-    from catkinpy.workspace.discovery import find_package_folders
-
+def test_package_folders_follow_catkins_rules(tmp_path: Path) -> None:
+    """The walk a no-op make does (discovery uses the same function)."""
     src = tmp_path / "src"
-    for folder in ("a", "group/b", "group/b/nested", "ignored/c", ".hidden/d", "deep/x/y/e"):
+    folders = ("a", "group/b", "group/b/nested", "ignored/c", ".hidden/d", "deep/x/y/e", "ws/f")
+    for folder in folders:
         (src / folder).mkdir(parents=True)
         (src / folder / "package.xml").write_text("<package/>")
     (src / "ignored" / "CATKIN_IGNORE").write_text("")
     (src / "group" / "COLCON_IGNORE_NOT").write_text("")
+    (src / "ws" / ".catkin").write_text("")  # a devel space's share/ copies
     (src / "link").symlink_to(src / "deep")
-    assert package_folders(src) == find_package_folders(src)
-    assert [p.relative_to(src).as_posix() for p in package_folders(src)] == [
+    assert [p.relative_to(src).as_posix() for p in find_package_folders(src)] == [
         "a", "deep/x/y/e", "group/b",
     ]
 
