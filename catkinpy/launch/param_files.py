@@ -16,10 +16,8 @@ from typing import Any
 import yaml
 
 from catkinpy.launch.plan import LaunchPlan, Node
-from catkinpy.launch.ros2_args import ros2_parameters
+from catkinpy.launch.ros2_args import representable, ros2_parameters, ros2_value
 from catkinpy.ros.param_server import NODE_FQN, ros2_name
-
-INT64 = 2**63
 
 
 @dataclass
@@ -29,33 +27,6 @@ class ParamsFile:
     text: str
     count: int
     warnings: list[str] = field(default_factory=list)
-
-
-def representable(value: Any) -> bool:
-    """Whether a ROS 2 parameter can hold `value` as it is."""
-    if isinstance(value, bool | float | str | bytes):
-        return True
-    if isinstance(value, int):
-        return -INT64 <= value < INT64
-    if isinstance(value, list) and value:
-        kinds = {type(v) for v in value}
-        if not kinds <= {bool, int, float, str}:
-            return False
-        if any(isinstance(v, int) and not -INT64 <= v < INT64 for v in value):
-            return False
-        return len(kinds) == 1 or kinds == {int, float}
-    return False
-
-
-def _as_ros2(value: Any) -> Any:
-    if isinstance(value, bytes):
-        return list(value)
-    if representable(value):
-        return value
-    if value is None:
-        return ""
-    text = yaml.safe_dump(value, default_flow_style=True, width=2**30)
-    return text.removesuffix("\n...\n").rstrip("\n")
 
 
 def _warning(name: str, value: Any, origin: str) -> str:
@@ -104,5 +75,5 @@ def global_params_file(plan: LaunchPlan, extra: dict[str, Any] | None = None) ->
             param = plan.params.get(name)
             origin = str(param.origin) if param is not None else str(plan.root)
             warnings.append(_warning(name, value, origin))
-        params[ros2_name(name)] = _as_ros2(value)
+        params[ros2_name(name)] = ros2_value(value)
     return ParamsFile(_dump(NODE_FQN, params), len(params), warnings)

@@ -25,31 +25,36 @@ def ros2_parameters(plan: LaunchPlan, node: Node) -> dict[str, Any]:
     """The node's private parameters as ROS 2 holds them: `a/b` → `a.b`,
     values a ROS 2 parameter can take (others become their YAML text)."""
     return {
-        key.replace("/", "."): _ros2_value(value)
+        key.replace("/", "."): ros2_value(value)
         for key, value in sorted(plan.node_params(node).items())
     }
 
 
-def _ros2_value(value: Any) -> Any:
-    if isinstance(value, bool | float | str):
-        return value
+def representable(value: Any) -> bool:
+    """Whether a ROS 2 parameter can hold `value` as it is: no mappings,
+    mixed or empty lists, null, or integers beyond 64 bits."""
+    if isinstance(value, bool | float | str | bytes):
+        return True
     if isinstance(value, int):
-        return value if -INT64 <= value < INT64 else str(value)
+        return -INT64 <= value < INT64
+    if isinstance(value, list) and value:
+        kinds = {type(v) for v in value}
+        if not kinds <= {bool, int, float, str}:
+            return False
+        if any(isinstance(v, int) and not -INT64 <= v < INT64 for v in value):
+            return False
+        return len(kinds) == 1 or kinds == {int, float}
+    return False
+
+
+def ros2_value(value: Any) -> Any:
+    """`value` as a ROS 2 parameter holds it; what it cannot hold becomes
+    its YAML text (null: the empty string)."""
     if isinstance(value, bytes):
         return list(value)
-    if isinstance(value, list) and value and _same_kind(value):
+    if representable(value):
         return value
-    # ROS 2 has no mapping, mixed-list, empty-list or null parameters.
     return _flow_yaml(value) if value is not None else ""
-
-
-def _same_kind(values: list[Any]) -> bool:
-    kinds = {type(v) for v in values}
-    if not kinds <= {bool, int, float, str}:
-        return False
-    if any(isinstance(v, int) and not -INT64 <= v < INT64 for v in values):
-        return False
-    return len(kinds) == 1 or kinds == {int, float}
 
 
 def _flow_yaml(value: Any) -> str:
