@@ -115,9 +115,14 @@ def install() -> None:
     if _installed:
         return
     _installed = True
-    from typer import core
-    from typer._click.exceptions import BadParameter
-    from typer._coercion import RuntimeParam
+    try:  # typer internals (pyproject pins typer 0.29): without them, typer's own path
+        from typer import core
+        from typer._click.exceptions import BadParameter
+        from typer._coercion import RuntimeParam
+
+        original = core._TyperParameter.get_runtime_param
+    except (ImportError, AttributeError):
+        return
 
     @dataclass(frozen=True)
     class SimpleRuntimeParam(RuntimeParam):
@@ -132,8 +137,6 @@ def install() -> None:
                 return self.convert(value)
             except _Invalid as error:
                 raise BadParameter(str(error), ctx=ctx, param=param) from None
-
-    original = core._TyperParameter.get_runtime_param
 
     def get_runtime_param(self: Any) -> Any:
         if self._runtime_param is None:
