@@ -72,7 +72,7 @@ COMMAND_MODULES: list[str] = [
 _registered = False
 
 
-def _register_all() -> None:
+def register_all() -> None:
     global _registered
     if _registered:  # run() may be called many times in one process (tests)
         return
@@ -130,7 +130,7 @@ def report_error(command: str, error: CatkinpyError) -> None:
 
 def run(argv: Sequence[str]) -> int:
     """Run the CLI on `argv`; return the exit code."""
-    _register_all()
+    register_all()
     command = _build_command(argv)
     try:
         result = command.main(args=list(argv), prog_name="catkinpy", standalone_mode=False)

@@ -9,14 +9,14 @@ from catkinpy.cli import app
 
 
 def test_only_the_invoked_command_is_built() -> None:
-    app._register_all()
+    app.register_all()
     assert set(app._build_command(["make", "-j", "2"]).commands) == {"make"}
     assert set(app._build_command(["--debug", "shell-init"]).commands) == {"shell-init"}
 
 
 @pytest.mark.parametrize("argv", [[], ["--help"], ["no_such_command"]])
 def test_help_and_unknown_commands_get_every_command(argv: list[str]) -> None:
-    app._register_all()
+    app.register_all()
     names = set(app._build_command(argv).commands)
     assert {"make", "shell-init", "init_workspace", "create_pkg"} <= names
 
