@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import sys
 from collections.abc import Iterator
+from typing import Any
 
 import typer
 
@@ -26,7 +27,7 @@ and by `devel/setup.sh`; they call these commands.
 def _sections(
     command: typer.core.TyperCommand | typer.core.TyperGroup,
     path: list[str],
-    parent: typer.Context | None,
+    parent: Any,  # the click context of the group above, or None
 ) -> Iterator[tuple[str, str]]:
     # A fixed width keeps the text the same whatever the terminal is.
     settings = {"terminal_width": 80, "max_content_width": 80, "resilient_parsing": True}
