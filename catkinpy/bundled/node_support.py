@@ -52,7 +52,7 @@ def run(make_node: Callable[[], Node], program: str) -> NoReturn:
     print one line on stderr and exit 1."""
     import rclpy
     from rclpy.executors import ExternalShutdownException
-    from rclpy.utilities import ok, try_shutdown
+    from rclpy.utilities import ok
 
     # rclpy.init() installs its own handlers and chains to the ones before:
     # give it Python's defaults (SIGINT → KeyboardInterrupt), not ours.
@@ -80,7 +80,7 @@ def run(make_node: Callable[[], Node], program: str) -> NoReturn:
         rclpy.spin(node)
     except NodeConfigError as error:
         print(f"{program}: error: {error}", file=sys.stderr)
-        try_shutdown()
+        _shutdown()
         sys.exit(1)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
@@ -90,8 +90,19 @@ def run(make_node: Callable[[], Node], program: str) -> NoReturn:
         if ok():
             raise
     finally:
-        try_shutdown()
+        _shutdown()
     _exit_at_once(node)
+
+
+def _shutdown() -> None:
+    from rclpy.utilities import try_shutdown
+
+    try:
+        try_shutdown()
+    except RuntimeError:
+        # rclpy's signal handler shuts the context down from its own thread,
+        # outside try_shutdown's lock: both can try at the same moment.
+        pass
 
 
 def _exit_at_once(node: Node | None) -> NoReturn:

@@ -23,6 +23,8 @@ A value that cannot work prints one line on stderr and exits with status 1.
 
 from catkinpy.bundled import node_support  # noqa: I001 (first: quiet signals while loading)
 
+import threading
+import time
 from dataclasses import replace
 from typing import Any
 
@@ -57,7 +59,12 @@ class Camera(Node):
         self.problems = node_support.OnceLog(self)
         self.message = Image()
         self.publisher = self.create_publisher(Image, "~/rgb/image_raw", QUEUE_DEPTH)
-        self.timer = self.create_timer(1.0 / self.rate, self.publish_frame)
+        # Frames come from a thread of their own that sleeps between them: the
+        # executor waking for a timer costs more (6.5% of a core at 30 Hz
+        # against 4%). The executor still serves the parameter services.
+        self.wake = threading.Event()  # a new rate, or the end
+        self.stopping = False
+        self.frames = threading.Thread(target=self.publish_loop, name="frames", daemon=True)
         node_support.on_parameter_change(
             self,
             {
@@ -71,15 +78,44 @@ class Camera(Node):
             },
             self.reconfigure,
         )
+        self.frames.start()
         node_support.logger(self).info(
             f"publishing {config.width}x{config.height} rgb8 at {self.rate:g} Hz on "
             f"{self.publisher.topic_name} ({self.source.description})"
         )
 
+    def publish_loop(self) -> None:
+        """Publish a frame every 1/rate s, on time: a late frame does not
+        delay the next ones, and periods missed altogether are skipped."""
+        due = time.monotonic()
+        while not self.stopping:
+            try:
+                self.publish_frame()
+            except RuntimeError:
+                if self.context.ok():
+                    raise
+                return  # shut down by a signal, before destroy_node stopped us
+            period = 1.0 / self.rate
+            due += period
+            delay = due - time.monotonic()
+            if delay < -period:
+                due = time.monotonic()
+            elif delay > 0 and self.wake.wait(delay):
+                self.wake.clear()
+                due = time.monotonic()
+
+    def destroy_node(self) -> None:
+        self.stopping = True
+        self.wake.set()
+        if self.frames.is_alive() and self.frames is not threading.current_thread():
+            self.frames.join(timeout=1.0)
+        super().destroy_node()  # type: ignore[no-untyped-call]
+
     def publish_frame(self) -> None:
-        config = self.source.config
+        source = self.source  # one source per frame, even while it is replaced
+        config = source.config
         try:
-            data = self.source.frame(self.count)
+            data = source.frame(self.count)
         except FrameError as error:
             self.problems.warning(f"{error}; frame skipped")
             self.count += 1
@@ -109,8 +145,7 @@ class Camera(Node):
         self.frame_id = changes.get("frame_id", self.frame_id)
         if rate != self.rate:
             self.rate = rate
-            self.destroy_timer(self.timer)
-            self.timer = self.create_timer(1.0 / rate, self.publish_frame)
+            self.wake.set()
 
 
 def check_rate(rate: float) -> None:
