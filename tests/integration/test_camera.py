@@ -190,3 +190,14 @@ def test_a_stop_signal_while_starting_ends_quietly(
             proc.wait()
     assert proc.returncode == 0, err
     assert "Traceback" not in err, err
+
+
+def test_rate_changes_at_runtime(procs: ProcessGroup, graph: GraphProbe) -> None:
+    procs.start(camera_argv(pattern="constant", rate=50))
+    frames(graph, 1)
+    assert set_parameter(graph, "/camera", "rate", 5).successful  # an int, as ROS 1 types it
+    frames(graph, 2)  # one may still come at the old rate
+    received = frames(graph, 3)
+    stamps = [m.header.stamp.sec + m.header.stamp.nanosec * 1e-9 for m in received]
+    gaps = [b - a for a, b in zip(stamps, stamps[1:], strict=False)]
+    assert all(0.15 < gap < 0.3 * load_factor() for gap in gaps), gaps
