@@ -4,20 +4,21 @@
     the tutorial's loop written in plain Python (target < 1 ms).
 (b) camera -> node across processes at 30 Hz for BENCH_NODES_SECONDS (10 s by
     default; 30 for the full figure): latency (receive time - header stamp;
-    median < 5 ms, p99 < 20 ms), frames lost (gaps in the stamps), and the CPU
+    median < 5 ms, p99 < 20 ms), frames lost (each frame of the moving pattern
+    is told apart by its first row; gaps in the stamps are the camera's own
+    lateness), and the CPU
     of the camera (< 10% of one core) and of the final stage's node (from
     /proc/PID/stat utime + stime over the window).
 (c) `catkinpy run astra_launch camera` -> /camera visible in the graph
     (< 1 s), and SIGINT -> exit (< 1 s).
 
-Run: `.venv/bin/python -m benchmarks nodes` (or this file). The parent never
-starts no node: the graph-side measurements run in child processes of
-this file (`--role ...`); (a) needs only numpy and the Image message class.
+Run: `.venv/bin/python -m benchmarks nodes` (or this file). This process
+starts no ROS node: the graph-side measurements run in the child processes of
+benchmarks/nodes_roles.py; (a) needs only numpy and the Image message class.
 """
 
 from __future__ import annotations
 
-import argparse
 import json
 import os
 import signal
@@ -33,16 +34,13 @@ REPO = Path(__file__).resolve().parent.parent
 if str(REPO) not in sys.path:
     sys.path.insert(0, str(REPO))
 
-from benchmarks.results import Result, baseline, catkinpy_argv, repeat_count  # noqa: E402
-from catkinpy.bundled.camera_frames import MOVING_CYCLE  # noqa: E402
+from benchmarks.results import Result, baseline, repeat_count  # noqa: E402
 from catkinpy.ros.process import node_environment  # noqa: E402
 
 BENCH_DOMAIN = "102"  # outside the tests' domains (1..100) and bench_transport's 101
-SELF = str(Path(__file__).resolve())
+ROLES = str(Path(__file__).resolve().parent / "nodes_roles.py")
 CAMERA = REPO / "catkinpy" / "bundled" / "astra_launch" / "nodes" / "camera.py"
-TOPIC = "/camera/rgb/image_raw"
 RATE = 30.0
-ROW = 640 * 3  # bytes of an image row, 640 px rgb8
 
 
 def window_seconds() -> float:
@@ -90,72 +88,6 @@ def _median_time(action: object, repeat: int) -> float:
 # --- (b) camera -> node ---------------------------------------------------------
 
 
-def _role_receiver(seconds: float) -> None:
-    """Subscribe like the tutorial's node; after 2 s of warm-up print "window"
-    (the parent samples CPU then) and record `seconds` of frames. Each frame
-    of the moving pattern is told apart by its first row (frame k mod 120),
-    so a frame lost between the processes shows as a skipped k."""
-    import rclpy
-    from rclpy.node import Node
-    from rclpy.time import Time
-    from rclpy.utilities import try_shutdown
-    from sensor_msgs.msg import Image
-
-    rclpy.init()
-    node = Node("bench_receiver")
-    latencies: list[float] = []
-    stamps: list[float] = []
-    first_rows: list[bytes] = []
-    recording = [False]
-
-    def receive(message: Image) -> None:
-        now = node.get_clock().now()
-        if recording[0]:
-            stamp = Time.from_msg(message.header.stamp)
-            latencies.append((now - stamp).nanoseconds / 1e6)
-            stamps.append(stamp.nanoseconds / 1e9)
-            first_rows.append(bytes(message.data[:ROW]))
-
-    node.create_subscription(Image, TOPIC, receive, 10)
-    warmup_end = time.monotonic() + 2.0
-    while time.monotonic() < warmup_end:
-        rclpy.spin_once(node, timeout_sec=0.05)
-    recording[0] = True
-    print("window", flush=True)
-    end = time.monotonic() + seconds
-    while time.monotonic() < end:
-        rclpy.spin_once(node, timeout_sec=0.05)
-    lost = frames_skipped(first_rows)
-    print(json.dumps({"latency_ms": latencies, "stamps": stamps, "lost": lost}), flush=True)
-    try_shutdown()
-
-
-def frames_skipped(first_rows: Sequence[bytes]) -> int:
-    """How many frames of the moving pattern are missing from a run of
-    received ones, told by their first rows: frame k + 1 follows frame k,
-    anything else means frames were lost on the way."""
-    from catkinpy.bundled.camera_frames import CameraConfig, FrameSource
-
-    source = FrameSource(CameraConfig())
-    rows = [source.frame(k)[:ROW] for k in range(MOVING_CYCLE)]
-    # Two frames of a cycle can share a first row: count from each candidate
-    # start and keep the fewest losses.
-    starts = [k for k in range(MOVING_CYCLE) if first_rows and rows[k] == first_rows[0]]
-    return min((_skipped_from(start, rows, first_rows) for start in starts), default=0)
-
-
-def _skipped_from(k: int, rows: Sequence[bytes], first_rows: Sequence[bytes]) -> int:
-    lost = 0
-    for row in first_rows[1:]:
-        skip = next((d for d in range(1, MOVING_CYCLE + 1) if rows[(k + d) % MOVING_CYCLE] == row),
-                    None)
-        if skip is None:
-            raise RuntimeError("a frame that is not the moving pattern's arrived")
-        lost += skip - 1
-        k = (k + skip) % MOVING_CYCLE
-    return lost
-
-
 def _cpu_seconds(pid: int) -> float:
     """utime + stime of `pid` (fields 14 and 15 of /proc/PID/stat)."""
     fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
@@ -199,7 +131,7 @@ def measure_pipeline(seconds: float, with_node: bool = True) -> dict[str, float]
         tutorial = [sys.executable, str(node_file)] if with_node else [sys.executable, "-c", ""]
         node = subprocess.Popen(tutorial, env=env, stdout=quiet, stderr=quiet, text=True)
         receiver = subprocess.Popen(
-            [sys.executable, SELF, "--role", "receiver", str(seconds)],
+            [sys.executable, ROLES, "receiver", str(seconds)],
             env=env, stdout=subprocess.PIPE, text=True,
         )
         try:
@@ -239,44 +171,11 @@ def measure_pipeline(seconds: float, with_node: bool = True) -> dict[str, float]
 # --- (c) catkinpy run -> visible, SIGINT -> gone ------------------------------------
 
 
-def _role_run_to_graph(repeat: int) -> None:
-    """From a running graph probe: spawn `catkinpy run astra_launch camera`,
-    time until /camera is in the graph, then SIGINT it and time its exit."""
-    import rclpy
-    from rclpy.node import Node
-    from rclpy.utilities import try_shutdown
-
-    rclpy.init()
-    probe = Node("bench_probe")
-    visible: list[float] = []
-    exits: list[float] = []
-    for _ in range(repeat):
-        started = time.monotonic()
-        proc = subprocess.Popen(
-            [*catkinpy_argv(), "run", "astra_launch", "camera"],
-            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
-        )
-        deadline = started + 15
-        while "camera" not in probe.get_node_names() and time.monotonic() < deadline:
-            rclpy.spin_once(probe, timeout_sec=0.005)
-        visible.append(time.monotonic() - started)
-        stop = time.monotonic()
-        proc.send_signal(signal.SIGINT)
-        proc.wait(timeout=10)
-        exits.append(time.monotonic() - stop)
-        # Let the graph forget this camera before the next try.
-        gone_by = time.monotonic() + 10
-        while "camera" in probe.get_node_names() and time.monotonic() < gone_by:
-            rclpy.spin_once(probe, timeout_sec=0.05)
-    print(json.dumps({"visible": visible, "exit": exits}), flush=True)
-    try_shutdown()
-
-
 def measure_run_to_graph(repeat: int) -> dict[str, list[float]]:
     env = node_environment({**os.environ, "ROS_DOMAIN_ID": BENCH_DOMAIN,
                             "ROS_AUTOMATIC_DISCOVERY_RANGE": "LOCALHOST"})
     out = subprocess.run(
-        [sys.executable, SELF, "--role", "run_to_graph", str(repeat)],
+        [sys.executable, ROLES, "run_to_graph", str(repeat)],
         env=env, capture_output=True, text=True, timeout=60 + 30 * repeat, check=True,
     )
     figures: dict[str, list[float]] = json.loads(out.stdout.strip().splitlines()[-1])
@@ -331,16 +230,6 @@ def run() -> list[Result]:
 
 
 def main(argv: Sequence[str]) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0] if __doc__ else None)
-    parser.add_argument("--role", nargs="+")
-    options = parser.parse_args(argv)
-    if options.role:
-        role, *rest = options.role
-        if role == "receiver":
-            _role_receiver(float(rest[0]))
-        elif role == "run_to_graph":
-            _role_run_to_graph(int(rest[0]))
-        return 0
     from benchmarks.__main__ import report
 
     return 0 if report(run(), baseline()) else 1
