@@ -151,7 +151,7 @@ def measure_pipeline(seconds: float, with_node: bool = True) -> dict[str, float]
     if len(latencies) < 2:
         raise RuntimeError(f"only {len(latencies)} frames arrived in {seconds:g} s")
     lost = data["lost"]
-    # Periods the camera's timer skipped (it was late): not losses, but fewer frames.
+    # Periods the camera skipped (it was late): not losses, but fewer frames.
     period = 1.0 / RATE
     gaps = (b - a for a, b in zip(stamps, stamps[1:], strict=False))
     late = sum(max(0, round(gap / period) - 1) for gap in gaps)
@@ -207,7 +207,7 @@ def run() -> list[Result]:
     ))
     results.append(Result(
         "frames lost (a count)", float(alone["lost"] + pipe["lost"]), limit=0.0,
-        note=f"a count, not ms; the camera's timer skipped {alone['late'] + pipe['late']:.0f}"
+        note=f"a count, not ms; the camera skipped {alone['late'] + pipe['late']:.0f}"
         " periods (load)",
     ))
     results.append(Result(
