@@ -35,9 +35,16 @@ def write_docs(docs: Path) -> list[Path]:
     ]  # fmt: skip
 
 
+USAGE = "usage: python -m catkinpy.tutorial.render_docs [DOCS_DIR]  (default: the repo's docs/)"
+
+
 def main(argv: list[str]) -> int:
+    if len(argv) > 1 or (argv and argv[0].startswith("-")):
+        print(USAGE, file=sys.stderr)
+        return 0 if argv[0] in ("-h", "--help") else 2
     docs = Path(argv[0]) if argv else PACKAGE_DIR.parent / "docs"
-    write_docs(docs)
+    for path in write_docs(docs):
+        print(f"wrote {path}")
     return 0
 
 
