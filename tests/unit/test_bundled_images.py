@@ -4,9 +4,7 @@ ROS 1 file names."""
 
 from __future__ import annotations
 
-import importlib.util
 from pathlib import Path
-from types import ModuleType
 
 import numpy
 import pytest
@@ -22,7 +20,7 @@ from catkinpy.bundled.camera_frames import (
     moving_level,
 )
 from catkinpy.bundled.image_encodings import ConversionError, RawImage, to_pillow
-from catkinpy.resources import bundled_dir
+from catkinpy.bundled.image_files import format_filename
 
 
 def mean(frame: bytes) -> int:
@@ -163,15 +161,6 @@ def test_unconvertible_images(image: RawImage, message: str) -> None:
         to_pillow(image, "bgr8", "JPEG")
 
 
-def image_saver_module() -> ModuleType:
-    path = bundled_dir() / "image_view" / "nodes" / "image_saver.py"
-    spec = importlib.util.spec_from_file_location("bundled_image_saver", path)
-    assert spec is not None and spec.loader is not None
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
 @pytest.mark.parametrize(
     ("fmt", "count", "expected"),
     [
@@ -183,13 +172,13 @@ def image_saver_module() -> ModuleType:
     ],
 )
 def test_filename_format_as_ros1(fmt: str, count: int, expected: str) -> None:
-    assert image_saver_module().format_filename(fmt, count) == expected
+    assert format_filename(fmt, count) == expected
 
 
 @pytest.mark.parametrize("fmt", ["a%d%d%d.%s", "a%s%04d.png", "x%q.jpg"])
 def test_unusable_filename_formats(fmt: str) -> None:
     with pytest.raises(ValueError, match="filename_format"):
-        image_saver_module().format_filename(fmt, 0)
+        format_filename(fmt, 0)
 
 
 @settings(max_examples=60, deadline=None)
@@ -218,3 +207,14 @@ def test_any_layout_round_trips_through_png(
     )(pixels)
     assert image.size == (width, height)
     assert numpy.array_equal(numpy.asarray(image), expected)
+
+
+def test_importing_the_pure_helpers_leaves_signals_alone() -> None:
+    """Only node scripts import node_support (which takes SIGINT/SIGTERM over)."""
+    import signal
+
+    import catkinpy.bundled.camera_frames
+    import catkinpy.bundled.image_encodings
+    import catkinpy.bundled.image_files  # noqa: F401
+
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler

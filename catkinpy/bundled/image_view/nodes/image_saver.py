@@ -24,53 +24,16 @@ once and the node keeps running.
 
 from catkinpy.bundled import node_support  # noqa: I001 (first: quiet signals while loading)
 
-import io
-import os
-import re
 import time
 from pathlib import Path
 from typing import Any
 
-from PIL import Image as PillowImage
 from rclpy.node import Node
 from sensor_msgs.msg import Image
 from std_srvs.srv import Empty
 
 from catkinpy.bundled.image_encodings import TARGET_MODES, ConversionError, RawImage, to_pillow
-from catkinpy.fsutil import atomic_write
-
-_SPEC = re.compile(r"%(%|[-+ #0]*\d*(?:\.\d+)?[a-zA-Z])")
-EXTENSION = "jpg"  # what %s becomes, as in ROS 1
-JPEG_QUALITY = 95  # OpenCV's default for cv::imwrite
-
-
-def format_filename(filename_format: str, count: int) -> str:
-    """ROS 1's boost::format use: no field, one field (the count), or two
-    fields (the count and the extension jpg)."""
-    fields = [m.group(1) for m in _SPEC.finditer(filename_format) if m.group(1) != "%"]
-    if len(fields) > 2 or any(f[-1] not in "diuxXos" for f in fields):
-        raise ValueError(f"filename_format {filename_format!r} must have at most %04i and %s")
-    values: tuple[object, ...] = (count, EXTENSION)[: len(fields)]
-    try:
-        return filename_format % values
-    except (TypeError, ValueError):
-        raise ValueError(
-            f"filename_format {filename_format!r} cannot be filled with the count and "
-            f"{EXTENSION!r} (use e.g. left%04i.%s)"
-        ) from None
-
-
-def file_format_of(filename: str) -> str:
-    """The Pillow format writing `filename` (from its extension)."""
-    suffix = Path(filename).suffix.lower()
-    file_format = PillowImage.registered_extensions().get(suffix)
-    if file_format is None or file_format not in PillowImage.SAVE:
-        raise ValueError(
-            f"cannot write {filename!r}: unknown image type {suffix or '(no extension)'}; "
-            "use .jpg or .png"
-        )
-    return file_format
-
+from catkinpy.bundled.image_files import file_format_of, format_filename, write_image, write_problem
 
 class ImageSaver(Node):
     def __init__(self) -> None:
@@ -147,33 +110,6 @@ def check_settings(filename_format: str, encoding: str) -> None:
         file_format_of(format_filename(filename_format, 0))
     except ValueError as error:
         raise node_support.NodeConfigError(str(error)) from None
-
-
-def write_problem(error: OSError) -> str:
-    """Why a file could not be written, in words (mkdir of a folder whose
-    name is taken by a file says only "File exists")."""
-    if isinstance(error, FileExistsError | NotADirectoryError) and error.filename:
-        return f"{error.filename} is a file, not a folder"
-    return error.strerror or str(error)
-
-
-def _file_mode() -> int:
-    """The mode a plain open() would give a new file (0o666 less the umask);
-    the temporary file of atomic_write is private (0o600) until renamed."""
-    umask = os.umask(0)
-    os.umask(umask)
-    return 0o666 & ~umask
-
-
-FILE_MODE = _file_mode()
-
-
-def write_image(path: Path, picture: PillowImage.Image, file_format: str) -> None:
-    """Encode first, then write through a temporary file and a rename."""
-    buffer = io.BytesIO()
-    options = {"quality": JPEG_QUALITY} if file_format == "JPEG" else {}
-    picture.save(buffer, format=file_format, **options)
-    atomic_write(path, buffer.getvalue(), mode=FILE_MODE)
 
 
 def main() -> None:

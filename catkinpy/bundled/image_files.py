@@ -1,0 +1,76 @@
+"""How image_saver names and writes its files (no rclpy: tests import this).
+
+`filename_format` works as ROS 1's boost::format use does; files are encoded
+in memory and written through a temporary name and a rename, so a reader
+never sees half an image.
+"""
+
+from __future__ import annotations
+
+import io
+import os
+import re
+from pathlib import Path
+
+from PIL import Image as PillowImage
+
+from catkinpy.fsutil import atomic_write
+
+_SPEC = re.compile(r"%(%|[-+ #0]*\d*(?:\.\d+)?[a-zA-Z])")
+EXTENSION = "jpg"  # what %s becomes, as in ROS 1
+JPEG_QUALITY = 95  # OpenCV's default for cv::imwrite
+
+
+def format_filename(filename_format: str, count: int) -> str:
+    """ROS 1's boost::format use: no field, one field (the count), or two
+    fields (the count and the extension jpg)."""
+    fields = [m.group(1) for m in _SPEC.finditer(filename_format) if m.group(1) != "%"]
+    if len(fields) > 2 or any(f[-1] not in "diuxXos" for f in fields):
+        raise ValueError(f"filename_format {filename_format!r} must have at most %04i and %s")
+    values: tuple[object, ...] = (count, EXTENSION)[: len(fields)]
+    try:
+        return filename_format % values
+    except (TypeError, ValueError):
+        raise ValueError(
+            f"filename_format {filename_format!r} cannot be filled with the count and "
+            f"{EXTENSION!r} (use e.g. left%04i.%s)"
+        ) from None
+
+
+def file_format_of(filename: str) -> str:
+    """The Pillow format writing `filename` (from its extension)."""
+    suffix = Path(filename).suffix.lower()
+    file_format = PillowImage.registered_extensions().get(suffix)
+    if file_format is None or file_format not in PillowImage.SAVE:
+        raise ValueError(
+            f"cannot write {filename!r}: unknown image type {suffix or '(no extension)'}; "
+            "use .jpg or .png"
+        )
+    return file_format
+
+
+def write_problem(error: OSError) -> str:
+    """Why a file could not be written, in words (mkdir of a folder whose
+    name is taken by a file says only "File exists")."""
+    if isinstance(error, FileExistsError | NotADirectoryError) and error.filename:
+        return f"{error.filename} is a file, not a folder"
+    return error.strerror or str(error)
+
+
+def _file_mode() -> int:
+    """The mode a plain open() would give a new file (0o666 less the umask);
+    the temporary file of atomic_write is private (0o600) until renamed."""
+    umask = os.umask(0)
+    os.umask(umask)
+    return 0o666 & ~umask
+
+
+FILE_MODE = _file_mode()
+
+
+def write_image(path: Path, picture: PillowImage.Image, file_format: str) -> None:
+    """Encode first, then write through a temporary file and a rename."""
+    buffer = io.BytesIO()
+    options = {"quality": JPEG_QUALITY} if file_format == "JPEG" else {}
+    picture.save(buffer, format=file_format, **options)
+    atomic_write(path, buffer.getvalue(), mode=FILE_MODE)
