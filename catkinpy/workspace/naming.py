@@ -1,5 +1,6 @@
 """Names and versions of packages and nodes: REP 144 package names (with a
-suggested fix for a bad one), node names, X.Y.Z versions."""
+suggested fix for a bad one), node names, X.Y.Z versions, emails. One rule
+each, shared by create_pkg (what it writes) and make (what it accepts)."""
 
 from __future__ import annotations
 
@@ -14,6 +15,10 @@ PACKAGE_NAME_RULE = (
 )
 NODE_NAME_RE = re.compile(r"^[A-Za-z][A-Za-z0-9_]*$")
 VERSION_RE = re.compile(r"^(0|[1-9][0-9]*)\.(0|[1-9][0-9]*)\.(0|[1-9][0-9]*)$")
+# catkin_pkg's email rule: what create_pkg writes, make must accept.
+EMAIL_RE = re.compile(
+    r"^[-a-zA-Z0-9_%+]+(\.[-a-zA-Z0-9_%+]+)*@[-a-zA-Z0-9%]+(\.[-a-zA-Z0-9%]+)*\.[a-zA-Z]{2,}$"
+)
 
 
 def suggest_package_name(name: str) -> str:

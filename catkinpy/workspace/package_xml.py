@@ -28,16 +28,13 @@ from catkinpy.errors import PackageError
 from catkinpy.workspace.conditions import ConditionSyntaxError, evaluate_condition
 from catkinpy.workspace.manifest_tags import DEPEND_TAGS, Problems, check_tags, source_line
 from catkinpy.workspace.model import Dependency, PackageManifest, Person
+from catkinpy.workspace.naming import EMAIL_RE, VERSION_RE
 
 FORMATS = (1, 2, 3)
 REP_140 = "https://www.ros.org/reps/rep-0140.html"
 
 # catkin_pkg's (loose) name rule; REP 144's stricter one is checked by validate.py.
 _NAME = re.compile(r"^[a-zA-Z0-9][a-zA-Z0-9_-]*$")
-_VERSION = re.compile(r"^[0-9]+\.[0-9]+\.[0-9]+$")
-_EMAIL = re.compile(
-    r"^[-a-zA-Z0-9_%+]+(\.[-a-zA-Z0-9_%+]+)*@[-a-zA-Z0-9%]+(\.[-a-zA-Z0-9%]+)*\.[a-zA-Z]{2,}$"
-)
 _SYNTAX_SUFFIX = re.compile(r",? line \d+, column \d+(?: \(.*\))?$")
 
 # What `<depend>` stands for (REP 140), for the redundancy check.
@@ -113,7 +110,7 @@ def _people(
         name, email, line = _text(node), node.get("email"), source_line(node, 1)
         if email is None and email_required:
             problems.append((line, f"<{tag}> {name!r} has no email attribute"))
-        elif email is not None and not _EMAIL.match(email):
+        elif email is not None and not EMAIL_RE.match(email):
             problems.append((line, f"<{tag}> {name!r} has an invalid email {email!r}"))
         people.append(Person(name, email))
     return tuple(people)
@@ -212,7 +209,7 @@ def _manifest(path: Path, data: bytes, problems: Problems) -> PackageManifest | 
 
     version_node = _single(elements, "version", root_line, problems)
     version = _text(version_node) if version_node is not None else ""
-    if version_node is not None and not _VERSION.match(version):
+    if version_node is not None and not VERSION_RE.match(version):
         problems.append(
             (source_line(version_node, root_line), f"version {version!r} is not X.Y.Z (e.g. 0.1.0)")
         )

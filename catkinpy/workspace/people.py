@@ -13,9 +13,9 @@ from pathlib import Path
 
 from catkinpy.errors import PackageError
 from catkinpy.workspace.model import Person
+from catkinpy.workspace.naming import EMAIL_RE
 
 _PERSON_RE = re.compile(r"^(?P<name>[^<>&]*?)\s*(?:<(?P<email>[^<>\s]*)>)?$")
-_EMAIL_RE = re.compile(r"^[^@\s<>&\"]+@[^@\s<>&\"]+$")
 _LOCAL_PART_UNSAFE = re.compile(r"[^A-Za-z0-9._-]")
 
 
@@ -56,7 +56,7 @@ def default_person(cwd: Path, env: Mapping[str, str] | None = None) -> Person:
             except (KeyError, OSError):
                 name = "user"
     email = _git_config("user.email", cwd, env)
-    if email is None or not _EMAIL_RE.match(email):
+    if email is None or not EMAIL_RE.match(email):
         email = todo_email(name)
     return Person(name=name, email=email)
 
@@ -68,7 +68,7 @@ def parse_person(text: str, role: str, fallback: Person | None) -> Person:
     match = _PERSON_RE.match(text.strip())
     name = match.group("name").strip() if match else ""
     email = match.group("email") if match else None
-    if not match or not name or (email is not None and not _EMAIL_RE.match(email)):
+    if not match or not name or (email is not None and not EMAIL_RE.match(email)):
         raise PackageError(
             f'{role} "{text}" is not a name or "Name <email>"',
             hint=f"e.g. -{role[0]} 'Jane Doe' or -{role[0]} 'Jane Doe <jane.doe@example.com>'",

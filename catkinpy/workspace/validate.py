@@ -15,7 +15,6 @@ from __future__ import annotations
 import difflib
 import importlib.util
 import os
-import re
 import threading
 import warnings
 from collections.abc import Iterable, Sequence
@@ -23,9 +22,9 @@ from functools import lru_cache
 
 from catkinpy.errors import BuildError
 from catkinpy.workspace.model import Dependency, Executable, Package
+from catkinpy.workspace.naming import PACKAGE_NAME_RE
 from catkinpy.workspace.package_xml import display_path
 
-REP_144 = re.compile(r"^[a-z][a-z0-9_]*$")
 _COMPILE_LOCK = threading.Lock()
 _COMPILED_SUFFIXES = frozenset({".c", ".cc", ".cpp", ".cxx", ".c++", ".h", ".hh", ".hpp"})
 
@@ -97,7 +96,7 @@ def _declared_at(package: Package, exe: Executable) -> str:
 
 def _name_problems(package: Package) -> list[tuple[str, str]]:
     name = package.name
-    if REP_144.match(name):
+    if PACKAGE_NAME_RE.match(name):
         return []
     message = (
         f"{_manifest_at(package, package.manifest.name_line)}: package name '{name}' does "

@@ -342,3 +342,20 @@ def test_create_pkg_from_the_built_wheel(tmp_path: Path) -> None:
     got = (work / "golden_pkg" / "CMakeLists.txt").read_text(encoding="utf-8")
     assert got == expected.replace("tutorial_pkg", "golden_pkg")
     assert time.monotonic() - started < 20
+
+
+def test_what_create_pkg_writes_make_accepts(
+    src: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """One email rule for both: a git email make would refuse is not copied."""
+    if shutil.which("git") is None:
+        pytest.skip("git is not installed")
+    gitconfig = Path(os.environ["GIT_CONFIG_GLOBAL"])
+    gitconfig.write_text("[user]\n\tname = Jo Local\n\temail = jo@localhost\n", encoding="utf-8")
+    assert _run(["create_pkg", "p1"], capsys)[0] == 0
+    xml = (src / "p1" / "package.xml").read_text(encoding="utf-8")
+    assert '<maintainer email="Local@todo.todo">Jo Local</maintainer>' in xml
+    code, _, err = _run(["create_pkg", "p2", "-a", "A <a@b>"], capsys)
+    assert code == 1 and 'author "A <a@b>"' in err and not (src / "p2").exists()
+    assert _run(["create_pkg", "p3", "-a", "A <a@b.cc>"], capsys)[0] == 0
+    assert _run(["make", "-C", str(src.parent)], capsys)[0] == 0
