@@ -8,9 +8,6 @@ Nothing heavy is imported first (no rclpy), so the node starts as fast as
 
 from __future__ import annotations
 
-import os
-import sys
-
 import typer
 
 HELP = (
@@ -24,26 +21,13 @@ HELP = (
 
 def run_node(package_name: str, executable: str, args: list[str]) -> None:
     """Find the node and exec it; returns only by raising CatkinpyError."""
-    from catkinpy.ros.names import translate_ros1_args_with_notes
-    from catkinpy.ros.process import node_environment, python_executable
+    from catkinpy.ros.node_exec import exec_node
     from catkinpy.workspace.index import find_package
     from catkinpy.workspace.node_lookup import find_node
 
     package = find_package(package_name)
     target = find_node(package, executable)
-    translation = translate_ros1_args_with_notes(args)
-    for note in translation.notes:
-        typer.echo(f"catkinpy run: note: {note}", err=True)
-    env = node_environment()
-    if target.python:
-        program = python_executable()
-        argv = [program, str(target.path), *translation.args]
-    else:
-        program = str(target.path)
-        argv = [program, *translation.args]
-    sys.stdout.flush()
-    sys.stderr.flush()
-    os.execve(program, argv, env)
+    exec_node(str(target.path), args, python=target.python, who="catkinpy run")
 
 
 def register(app: typer.Typer) -> None:

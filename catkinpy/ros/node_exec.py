@@ -9,25 +9,48 @@ Kept tiny on purpose: no rclpy, no typer, nothing slow before the exec.
 
 from __future__ import annotations
 
+import errno
 import os
 import sys
 from collections.abc import Sequence
 
+from catkinpy.errors import CatkinpyError, PackageError
 from catkinpy.ros.names import translate_ros1_args_with_notes
 from catkinpy.ros.process import node_environment, python_executable
 
 USAGE = "usage: python -m catkinpy.ros.node_exec SOURCE.py [ARGS ...]"
 
 
-def exec_node(source: str, args: Sequence[str]) -> None:
-    """Replace this process with the node `source` (never returns)."""
+def exec_node(
+    source: str, args: Sequence[str], *, python: bool = True, who: str = "catkinpy"
+) -> None:
+    """Replace this process with the node `source`: a Python file run by
+    catkinpy's interpreter, or (python=False) an executable of its own.
+    Returns only by raising PackageError when the program cannot be run."""
     translation = translate_ros1_args_with_notes(args)
     for note in translation.notes:
-        print(f"catkinpy: note: {note}", file=sys.stderr)
-    python = python_executable()
+        print(f"{who}: note: {note}", file=sys.stderr)
+    if python:
+        program = python_executable()
+        argv = [program, source, *translation.args]
+    else:
+        program, argv = source, [source, *translation.args]
+    env = node_environment()
     sys.stdout.flush()
     sys.stderr.flush()
-    os.execve(python, [python, source, *translation.args], node_environment())
+    try:
+        os.execve(program, argv, env)
+    except OSError as error:
+        if error.errno == errno.ENOEXEC and not python:
+            # A script without a #! line: run it with sh, as rosrun's shell would.
+            try:
+                os.execve("/bin/sh", ["/bin/sh", *argv], env)
+            except OSError as again:
+                error = again
+        raise PackageError(
+            f"cannot run {source}: {error.strerror or error}",
+            hint="give the file a #! line (e.g. #!/usr/bin/env python3) or make it a .py file",
+        ) from None
 
 
 def main(argv: Sequence[str]) -> int:
@@ -39,8 +62,13 @@ def main(argv: Sequence[str]) -> int:
         print(f"catkinpy: error: node source {source} does not exist", file=sys.stderr)
         print("hint: run `catkinpy make` again to refresh the devel space", file=sys.stderr)
         return 1
-    exec_node(source, argv[1:])
-    return 1  # not reached: execve replaced this process
+    try:
+        exec_node(source, argv[1:])
+    except CatkinpyError as error:
+        print(f"catkinpy: error: {error.message}", file=sys.stderr)
+        if error.hint:
+            print(f"hint: {error.hint}", file=sys.stderr)
+    return 1  # reached only when the exec failed
 
 
 if __name__ == "__main__":

@@ -199,3 +199,21 @@ def test_start_is_fast_and_imports_no_rclpy(workspace: Path) -> None:
     assert not {name.split(".")[0] for name in imported} & heavy
     # Generous bound for a loaded 2-core machine; typically ~0.25 s.
     assert first_line_at - start < 2.0
+
+
+def test_program_that_cannot_be_executed(workspace: Path) -> None:
+    """No #! line: run by sh as rosrun's shell would; a #! naming no program: two lines."""
+    scripts = workspace / "src" / "demo_pkg" / "scripts"
+    bare = scripts / "bare"
+    bare.write_text('echo "sh ran: $*"\n', encoding="utf-8")
+    bare.chmod(0o755)
+    ran = _run_sub(workspace, "demo_pkg", "bare", "x")
+    assert (ran.returncode, ran.stdout) == (0, "sh ran: x\n"), ran.stderr
+    broken = scripts / "broken"
+    broken.write_text("#!/no/such/interpreter\n", encoding="utf-8")
+    broken.chmod(0o755)
+    failed = _run_sub(workspace, "demo_pkg", "broken")
+    assert failed.returncode == 1
+    lines = failed.stderr.splitlines()
+    assert lines[0].startswith("catkinpy run: error: cannot run ") and "broken" in lines[0]
+    assert lines[1].startswith("hint: ") and len(lines) == 2
