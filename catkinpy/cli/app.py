@@ -152,5 +152,16 @@ def run(argv: Sequence[str]) -> int:
         if callable(show) and isinstance(exit_code, int):
             show()
             return exit_code
-        raise
+        if _debug:
+            raise
+        # A bug of catkinpy's, not the user's: still no traceback by default.
+        report_error(
+            _command_path(command, argv),
+            CatkinpyError(
+                f"internal error: {type(exc).__name__}: {exc}",
+                hint="run the command again with --debug (catkinpy --debug ...) and report "
+                "the traceback",
+            ),
+        )
+        return 1
     return result if isinstance(result, int) else 0
