@@ -161,7 +161,12 @@ def tutorial_apply(
         typer.echo(f"Kept your {path}")
     if result.uncommented is not None:
         typer.echo(f"Uncommented add_executable in {result.uncommented}")
-    if not (result.created or result.written or result.uncommented):
+    if result.kept:
+        typer.echo(
+            f"Kept your version of {len(result.kept)} file(s); "
+            f"`catkinpy tutorial apply {chosen.number} --yes` replaces them."
+        )
+    elif not (result.created or result.written or result.uncommented):
         typer.echo(f"Nothing to change: your workspace already has step {chosen.id}'s files.")
     typer.echo(f"Next: catkinpy tutorial check {chosen.number}")
 

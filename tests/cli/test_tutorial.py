@@ -113,6 +113,8 @@ def test_apply_keeps_a_changed_file_without_a_terminal(
     assert "-# mine\n" in out
     assert "Keeping yours (no terminal to ask; use --yes to replace it).\n" in out
     assert f"Kept your {node}\n" in out
+    assert "`catkinpy tutorial apply 5 --yes` replaces them.\n" in out
+    assert "Nothing to change" not in out
     assert node.read_text().endswith("# mine\n")
     assert run(["tutorial", "apply", "5", "--yes"]) == 0
     out, _ = capsys.readouterr()
