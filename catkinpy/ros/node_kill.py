@@ -26,9 +26,9 @@ from pathlib import Path
 
 from catkinpy.errors import RosError
 from catkinpy.ros.graph import Graph, not_found, resolve_name
+from catkinpy.ros.process import BOOTSTRAP_VAR
 
 EPROSIMA = b"\x01\x0f"
-BOOTSTRAP_VAR = "_ROS_WHEELS_BOOTSTRAP_COMPLETE"
 PROC = Path("/proc")
 INT_WAIT = 2.0
 TERM_WAIT = 2.0
