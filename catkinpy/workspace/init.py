@@ -63,6 +63,11 @@ def init_workspace(src: Path) -> InitResult:
             f'"{src}" holds a package.xml: it is a package, not the src/ folder of a workspace',
             hint="run init_workspace in the workspace's src/ folder, e.g. ~/ros_workspace/src",
         )
+    if src.name != "src" and (src / "src").is_dir():
+        raise WorkspaceError(
+            f'"{src}" holds a src/ folder: it is the workspace, and the marker belongs in src/',
+            hint=f"run it in the src folder: cd {src / 'src'} && catkinpy init_workspace",
+        )
     marker = src / TOPLEVEL_MARKER
     if is_initialised(src):
         return InitResult(src=src, marker=marker, created=False)

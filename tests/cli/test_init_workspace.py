@@ -105,3 +105,16 @@ def test_init_workspace_does_not_import_rclpy(tmp_path: Path) -> None:
     )
     assert done.returncode == 0, done.stderr
     assert (tmp_path / "CMakeLists.txt").is_file()
+
+
+def test_workspace_root_is_refused(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    root = tmp_path / "ros_workspace"
+    (root / "src").mkdir(parents=True)
+    code, out, err = _run(["init_workspace", str(root)], capsys)
+    assert (code, out) == (1, "")
+    assert err.splitlines() == [
+        f'catkinpy init_workspace: error: "{root}" holds a src/ folder: it is the workspace, '
+        "and the marker belongs in src/",
+        f"hint: run it in the src folder: cd {root / 'src'} && catkinpy init_workspace",
+    ]
+    assert sorted(p.name for p in root.iterdir()) == ["src"]
