@@ -62,6 +62,21 @@ def _summary(built: int, unchanged: int, seconds: float) -> str:
     return f"Built {built} {noun}{extra} in {seconds:.2f} s"
 
 
+# catkin_make passes these to CMake and make; catkinpy compiles nothing.
+_MAKE_TARGETS = {"all": "the default", "install": "there is no install space: devel/ is it"}
+
+
+def _without_catkin_make_habits(words: list[str]) -> list[str]:
+    """The make targets all/install, noted and dropped."""
+    kept = []
+    for word in words:
+        if word in _MAKE_TARGETS:
+            print(f"note: make target {word!r} is ignored ({_MAKE_TARGETS[word]})")
+        else:
+            kept.append(word)
+    return kept
+
+
 def make(
     directory: Path | None = typer.Option(  # noqa: B008
         None,
@@ -88,9 +103,10 @@ def make(
     targets: list[str] = typer.Argument(  # noqa: B008
         None,
         help="More package names for the last of --pkg / --only-pkg-with-deps "
-        "(so `--pkg a b` works as in catkin_make).",
+        "(so `--pkg a b` works as in catkin_make). catkin_make's make targets "
+        "all and install are accepted and change nothing.",
         show_default=False,
-        metavar="[PKG]...",
+        metavar="PKG",
     ),
 ) -> None:
     """Check the workspace's packages and write its devel space (catkin_make).
@@ -110,7 +126,7 @@ def make(
             f"{directory} is not a folder", hint="pass the workspace folder with -C WS"
         )
     root = find_workspace_root(directory if directory is not None else Path.cwd())
-    extra = list(targets or [])
+    extra = _without_catkin_make_habits(list(targets or []))
     pkgs, with_deps = list(pkg), list(only_pkg_with_deps)
     (with_deps if with_deps and not pkgs else pkgs).extend(extra)
     for label, path in (

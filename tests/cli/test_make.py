@@ -530,3 +530,13 @@ def test_edited_script_without_suffix_is_checked_again(
     talker.write_text("#!/usr/bin/env python3\nprint('talking'\n")
     code, _, err = _make(capsys)
     assert code == 1 and "src/py_pkg/scripts/talker:" in err and "SyntaxError" in err
+
+
+def test_catkin_make_targets_all_and_install_are_noted(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    (tmp_path / "ws" / "src").mkdir(parents=True)
+    assert run(["make", "-C", str(tmp_path / "ws"), "install"]) == 0
+    out, _ = capsys.readouterr()
+    assert "note: make target 'install' is ignored (there is no install space" in out
+    assert out.rstrip().splitlines()[-1].startswith("Built 0 packages")
