@@ -48,7 +48,8 @@ class DevelSettings:
 
 
 def _comment_safe(path: Path) -> str:
-    return str(path).replace("\n", "?")
+    """`path` for the copy-paste example in a comment: quoted, on one line."""
+    return shlex.quote(str(path)).replace("\n", "?")
 
 
 def render_setup_files(workspace: Workspace, settings: DevelSettings) -> dict[str, str]:
