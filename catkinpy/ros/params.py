@@ -33,7 +33,7 @@ NODE_WAIT = 2.5
 BULK_TIMEOUT = 1.5
 
 def _close(word: str, candidates: Iterable[str]) -> str | None:
-    close = difflib.get_close_matches(word, sorted(set(candidates)), n=3, cutoff=0.5)
+    close = difflib.get_close_matches(word, sorted(set(candidates)), n=3, cutoff=0.6)
     return f"did you mean {', '.join(close)}?" if close else None
 
 
