@@ -16,11 +16,17 @@ from typing import IO
 from catkinpy.launch.console import Console
 from catkinpy.launch.log_files import RunFiles
 from catkinpy.launch.output_pipes import OutputPumps
-from catkinpy.launch.spawn import ProcessSpec, start_process
+from catkinpy.launch.spawn import (
+    KILL_WAIT,
+    ProcessSpec,
+    poll_group,
+    signal_group,
+    start_process,
+    wait_group,
+)
 from catkinpy.launch.stop_signals import stop_signals
 
 PERIOD = 0.05  # seconds between checks of the processes (roslaunch: 0.1)
-KILL_WAIT = 1.0  # how long to wait for SIGKILLed processes to be reaped
 
 
 @dataclass
@@ -31,9 +37,6 @@ class _Proc:
     restart_at: float | None = None
     ended: bool = False  # for good: no restart coming
     runs: int = 0
-
-    def alive(self) -> bool:
-        return self.popen is not None and self.popen.poll() is None
 
 
 class Supervisor:
@@ -56,6 +59,7 @@ class Supervisor:
         self.errors: list[str] = []  # "Shutdown errors:" lines
         self.stop_requests = 0
         self.procs: list[_Proc] = []
+        # Groups of processes not reaped yet: only those may be signalled.
         self.groups: set[int] = set()
         self.pumps = OutputPumps()
 
@@ -72,6 +76,20 @@ class Supervisor:
         self.console.err(f"\033[31m{text}\033[0m\n" if self.bold else line)  # roslaunch's red
         for log in self.console.log:
             log(line)
+
+    def _exit_code(self, proc: _Proc) -> int | None:
+        """`proc`'s exit status once it has ended, None while it runs (or
+        never ran). The end is seen before the reap, its group SIGKILLed
+        then (spawn.poll_group), and the group is no longer ours."""
+        if proc.popen is None:
+            return None
+        code = poll_group(proc.popen)
+        if code is not None:
+            self.groups.discard(proc.popen.pid)
+        return code
+
+    def _alive(self, proc: _Proc) -> bool:
+        return proc.popen is not None and self._exit_code(proc) is None
 
     def start_failed(self, name: str, message: str, hint: str | None = None) -> None:
         self.failed = True
@@ -167,7 +185,7 @@ class Supervisor:
                 return
             now = time.monotonic()
             for proc in list(self.procs):
-                if proc.popen is not None and proc.popen.poll() is not None:
+                if self._exit_code(proc) is not None:
                     if self._died(proc, now):
                         return
                 if proc.restart_at is not None and now >= proc.restart_at:
@@ -184,6 +202,7 @@ class Supervisor:
             self.pumps.drain(proc.pipe)
             proc.pipe = None
         code = proc.popen.wait()
+        self.groups.discard(proc.popen.pid)
         proc.popen = None
         return code
 
@@ -224,19 +243,15 @@ class Supervisor:
 
     # -- stopping --------------------------------------------------------
     def _signal(self, proc: _Proc, sig: int) -> None:
-        if proc.popen is None:
-            return
-        try:
-            os.killpg(proc.popen.pid, sig)
-        except (ProcessLookupError, PermissionError):
-            pass
+        if proc.popen is not None:
+            signal_group(proc.popen, sig)  # not once reaped: the pid may be reused
 
     def _wait_stage(self, procs: list[_Proc], timeout: float) -> None:
         """Pump output until `procs` are gone, `timeout` passes or another
         stop request (a second Ctrl-C) asks to escalate now."""
         requests = self.stop_requests
         deadline = time.monotonic() + timeout
-        while any(p.alive() for p in procs) and self.stop_requests == requests:
+        while any(self._alive(p) for p in procs) and self.stop_requests == requests:
             left = deadline - time.monotonic()
             if left <= 0:
                 break
@@ -258,7 +273,7 @@ class Supervisor:
             (signal.SIGKILL, KILL_WAIT),
         ]
         for index, (sig, timeout) in enumerate(stages):
-            remaining = [p for p in targets if p.alive()]
+            remaining = [p for p in targets if self._alive(p)]
             if not remaining:
                 break
             for proc in remaining:
@@ -277,7 +292,7 @@ class Supervisor:
         # stopped (a Python node interrupted while still importing exits 1
         # with a KeyboardInterrupt); only needing SIGKILL is an error.
         for proc in targets:
-            if proc.popen is not None and proc.popen.poll() is not None:
+            if self._exit_code(proc) is not None:
                 self._reap(proc)
         # roslaunch's order: its monitor thread kills the processes, then the
         # main thread reports the monitor's shutdown.
@@ -289,16 +304,11 @@ class Supervisor:
         self.out("done", bold=True)
 
     def _kill_leftovers(self) -> None:
-        """SIGKILL what is left in any group we started (a node's own
+        """SIGKILL every group whose leader is not reaped yet (a node's own
         children, or everything if the loop failed), then reap."""
-        for group in self.groups:
-            try:
-                os.killpg(group, signal.SIGKILL)
-            except (ProcessLookupError, PermissionError):
-                pass
         for proc in self.procs:
-            if proc.popen is not None:
-                try:
-                    proc.popen.wait(timeout=KILL_WAIT)
-                except subprocess.TimeoutExpired:
-                    pass
+            if self._alive(proc):
+                self._signal(proc, signal.SIGKILL)
+        for proc in self.procs:
+            if proc.popen is not None and wait_group(proc.popen, KILL_WAIT) is not None:
+                self.groups.discard(proc.popen.pid)

@@ -451,3 +451,56 @@ def test_should_stop_ends_a_launch_run_without_signals(tmp_path: Path) -> None:
     spec = sh("sleeper-1", "echo ready; exec sleep 30", tmp_path, output="screen")
     assert sup.run(None, [spec], handle_signals=False) == 0
     assert "[sleeper-1] killing on exit\n" in rec.outs
+
+
+def test_a_reaped_nodes_group_is_not_signalled_at_shutdown(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    # Once reaped, a node's pid (its group id) may belong to an unrelated
+    # process: the shutdown must not signal it. os.killpg records its calls.
+    signalled: list[int] = []
+    real_killpg = os.killpg
+
+    def killpg(group: int, sig: int) -> None:
+        signalled.append(group)
+        real_killpg(group, sig)
+
+    monkeypatch.setattr(os, "killpg", killpg)
+    rec = Recorder()
+    sup = supervisor(rec, tmp_path)
+    after_reap: list[int] = []  # how many calls there were when the death was reported
+    rec.on_out.append((r"\[quick-1\] process has finished", lambda: after_reap.append(
+        len(signalled))))  # fmt: skip
+    sup.should_stop = lambda: bool(after_reap) and "ready" in rec.out
+    quick = sh("quick-1", "exit 0", tmp_path)
+    long = sh("long-2", "echo ready; exec sleep 30", tmp_path, output="screen")
+    assert sup.run(None, [quick, long], handle_signals=False) == 0
+    pids = dict(re.findall(r"process\[(\S+)\]: started with pid \[(\d+)\]", rec.out))
+    quick_pid, long_pid = int(pids["quick-1"]), int(pids["long-2"])
+    assert after_reap and quick_pid not in signalled[after_reap[0] :]
+    assert long_pid in signalled[after_reap[0] :]  # the live one is stopped as before
+    assert sup.groups == set()
+
+
+def test_a_dead_nodes_leftover_children_are_killed_with_it(tmp_path: Path) -> None:
+    rec = Recorder()
+    sup = supervisor(rec, tmp_path)
+    children: list[int] = []
+    rec.on_out.append((r"^child \d+", lambda: children.append(
+        int(rec.outs[-1].split()[1]))))  # fmt: skip
+    # Its background child stays in its group (no job control in sh -c).
+    script = "sleep 30 >/dev/null 2>&1 & echo child $!; exit 0"
+    spec = sh("parent-1", script, tmp_path, output="screen")
+    deadline = time.monotonic() + 5.0
+    killed_first: list[bool] = []  # the child gone before the launch's shutdown
+
+    def child_gone() -> bool:
+        if children and "[parent-1] process has finished" in rec.out and gone(children[0]):
+            killed_first.append(True)
+            return True
+        return time.monotonic() > deadline
+
+    sup.should_stop = child_gone
+    long = sh("long-2", "exec sleep 30", tmp_path)  # keeps the launch running
+    sup.run(None, [spec, long], handle_signals=False)
+    assert children and killed_first, rec.out
