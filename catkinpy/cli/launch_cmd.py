@@ -11,17 +11,20 @@ from typing import TYPE_CHECKING
 
 import typer
 
-from catkinpy.errors import LaunchError, UsageError
+from catkinpy.errors import LaunchError, PackageError, UsageError
 
 if TYPE_CHECKING:
-    from catkinpy.launch.plan import LaunchPlan, Node
+    from catkinpy.launch.plan import LaunchPlan
+    from catkinpy.launch.spawn import PackageFinder
+    from catkinpy.workspace.model import Package
 
 HELP = (
     "Run a ROS 1 XML launch file (mirrors roslaunch): PKG FILE.launch finds the file in "
     "the package, PATH names it directly; name:=value sets the file's <arg>s. Ctrl-C stops "
     "every node (SIGINT, then SIGTERM, then SIGKILL).\n\n"
-    "--nodes, --args NODE, --dump-params and --files print what roslaunch prints; "
-    "--ros-args prints each node's ROS 2 command line; with these nothing is started.\n\n"
+    "--nodes, --dump-params and --files print what roslaunch prints; --args NODE the "
+    "command line the launch starts NODE with; --ros-args each node's ROS 2 arguments; "
+    "with these nothing is started.\n\n"
     "Example: catkinpy launch tutorial_pkg tutorial_2.launch use_gazebo:=true"
 )
 INSPECTIONS = "--nodes/--args/--dump-params/--files/--ros-args"
@@ -34,13 +37,24 @@ def split_target(words: list[str]) -> tuple[list[str], list[str]]:
     return target, args
 
 
-def launch_file_path(target: list[str], cwd: Path, env: dict[str, str]) -> Path:
+def launch_file_path(target: list[str], find: PackageFinder) -> Path:
     """The launch file `target` names: an existing PATH, or PKG FILE.launch
-    found under the package (launch/ first, then anywhere in it)."""
+    found in the package (launch/FILE first, else the only match)."""
+    from catkinpy.launch.package_files import find_launch_file, launch_files
+
     if len(target) == 1:
         path = Path(target[0])
         if path.is_file():
             return path
+        package = _package_named(target[0], find)
+        if package is not None:
+            listed = launch_files(package)
+            raise LaunchError(
+                f"{target[0]} is a package: give the launch file too",
+                hint=f"e.g. catkinpy launch {target[0]} {Path(listed[0]).name}" if listed
+                else "create one in the package's launch/ folder",
+                details=listed or ["(the package has no .launch files)"],
+            )
         raise LaunchError(
             f"launch file {path} does not exist",
             hint="give PATH to a .launch file, or PKG FILE.launch",
@@ -50,55 +64,42 @@ def launch_file_path(target: list[str], cwd: Path, env: dict[str, str]) -> Path:
             "give PKG FILE.launch or PATH (then name:=value args)",
             hint="e.g. catkinpy launch tutorial_pkg tutorial_pkg_node.launch --nodes",
         )
-    from catkinpy.workspace.index import find_package
-
     package_name, file_name = target
-    package = find_package(package_name, cwd=cwd, env=env)
-    for candidate in (package.path / "launch" / file_name, package.path / file_name):
-        if candidate.is_file():
-            return candidate
-    matches = sorted(p for p in package.path.rglob(file_name) if p.is_file())
-    if matches:
-        return matches[0]
-    found = sorted(str(p.relative_to(package.path)) for p in package.path.rglob("*.launch"))
-    raise LaunchError(
-        f"no launch file {file_name} in package {package_name} ({package.path})",
-        hint="create it in the package's launch/ folder, or use one of the listed files",
-        details=found or ["(the package has no .launch files)"],
-    )
+    return find_launch_file(find(package_name), file_name)
 
 
-def load(words: list[str]) -> LaunchPlan:
-    from catkinpy.launch.loader import load_launch
+def _package_named(word: str, find: PackageFinder) -> Package | None:
+    """The package `word` names, when it reads as a package name, not a path."""
+    if "/" in word or word.endswith(".launch"):
+        return None
+    try:
+        return find(word)
+    except PackageError:
+        return None
+
+
+def package_finder() -> PackageFinder:
+    """One package lookup for the whole command (launch files, includes,
+    executables), bound to this cwd and environment; cached, as each lookup
+    scans the package roots and a launch tree asks often."""
     from catkinpy.workspace.index import find_package
 
     cwd, env = Path.cwd(), dict(os.environ)
+    return cache(lambda name: find_package(name, cwd=cwd, env=env))
+
+
+def load(words: list[str], find: PackageFinder) -> LaunchPlan:
+    from catkinpy.launch.loader import load_launch
+
     target, args = split_target(words)
-    path = launch_file_path(target, cwd, env)
-
-    @cache  # each lookup scans the package roots; a launch tree asks often
-    def find(name: str) -> Path:
-        return find_package(name, cwd=cwd, env=env).path
-
-    return load_launch(path, args, find)
+    path = launch_file_path(target, find)
+    return load_launch(path, args, lambda name: find(name).path)
 
 
-def program_for(node: Node) -> list[str]:
-    """What `--args` shows as the program: how catkinpy starts the node."""
-    from catkinpy.ros.process import python_executable
-    from catkinpy.workspace.index import find_package
-    from catkinpy.workspace.node_lookup import find_node
-
-    target = find_node(find_package(node.package), node.executable)
-    if target.python:
-        return [python_executable(), "-m", "catkinpy.ros.node_exec", str(target.path)]
-    return [str(target.path)]
-
-
-def load_with_warnings(words: list[str]) -> LaunchPlan:
+def load_with_warnings(words: list[str], find: PackageFinder) -> LaunchPlan:
     if not words:
         raise UsageError("give PKG FILE.launch or PATH")
-    plan = load(words)
+    plan = load(words, find)
     for warning in plan.warnings:
         typer.echo(f"catkinpy launch: warning: {warning}", err=True)
     return plan
@@ -117,11 +118,13 @@ def run_launch(
                          ("--sigterm-timeout", sigterm_timeout)):  # fmt: skip
         if not value >= 0:  # 0: escalate at once
             raise UsageError(f"{label} must be 0 or more seconds, not {value}")
-    plan = load_with_warnings(words)
+    find = package_finder()
+    plan = load_with_warnings(words, find)
     if screen:
         plan.nodes = [dataclasses.replace(node, output="screen") for node in plan.nodes]
     options = SupervisorOptions(
-        sigint_timeout=sigint_timeout, sigterm_timeout=sigterm_timeout, bold=sys.stdout.isatty()
+        sigint_timeout=sigint_timeout, sigterm_timeout=sigterm_timeout, bold=sys.stdout.isatty(),
+        find_package=find,
     )
     return run_plan(plan, options, console_for_cli())
 
@@ -135,11 +138,12 @@ def inspect(
         raise UsageError(f"give only one of {INSPECTIONS}")
     from catkinpy.launch import dump, ros2_args
 
-    plan = load_with_warnings(words)
+    find = package_finder()
+    plan = load_with_warnings(words, find)
     if nodes:
         output = dump.node_list(plan)
     elif node_args is not None:
-        output = dump.node_args(plan, node_args, program_for, os.environ)
+        output = dump.node_args(plan, node_args, find, os.environ)
     elif dump_params:
         output = dump.dump_params(plan)
     elif files:
@@ -157,7 +161,8 @@ def register(app: typer.Typer) -> None:
         ),
         nodes: bool = typer.Option(False, "--nodes", help="Print the full name of every node."),
         node_args: str | None = typer.Option(
-            None, "--args", metavar="NODE", help="Print the command line of node NODE."
+            None, "--args", metavar="NODE",
+            help="Print the command line node NODE is started with.",
         ),
         dump_params: bool = typer.Option(
             False, "--dump-params", help="Print every parameter as YAML (name: value)."

@@ -4,14 +4,17 @@
 from __future__ import annotations
 
 import shlex
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Mapping, Sequence
+from pathlib import Path
 
 import yaml
 
+from catkinpy.launch.log_files import RunFiles, log_base, process_name
 from catkinpy.launch.plan import LaunchPlan, Node
+from catkinpy.launch.ros2_args import ros2_arguments, shell_join, shell_quote
+from catkinpy.launch.spawn import PackageFinder, program_argv
 
-# Gives the program part of a node's command line (interpreter, source...).
-ProgramFor = Callable[[Node], Sequence[str]]
+RUN_ID = "<run_id>"  # in a params file's path: a run's id is only known when it starts
 
 
 def dump_params(plan: LaunchPlan) -> str:
@@ -35,26 +38,30 @@ def file_list(plan: LaunchPlan) -> str:
 
 
 def node_args(
-    plan: LaunchPlan, name: str, program_for: ProgramFor, environ: Mapping[str, str]
+    plan: LaunchPlan, name: str, find_package: PackageFinder, environ: Mapping[str, str]
 ) -> str:
-    """`roslaunch --args NODE`: the environment the node gets beyond the
-    current one, then its command line with ROS 1 remaps and `__name:=`."""
+    """`roslaunch --args NODE`: the command line a launch run starts the node
+    with (spawn.py, as the supervisor builds it), after the node's `<env>`
+    entries that differ from `environ`. catkinpy's own node environment
+    (LD_LIBRARY_PATH, the Fast DDS profile) is not shown: every node gets it.
+    A params file's path holds `<run_id>`: each run picks its id anew.
+    Raises LaunchError (no such node), PackageError (no such executable)."""
     node = plan.find_node(name)
-    env: dict[str, str] = {}
-    namespace = node.namespace.rstrip("/")
-    if namespace:
-        env["ROS_NAMESPACE"] = namespace
-    for key, value in node.env:
-        env[key] = value
-    assignments = [f'{k}="{v}"' for k, v in env.items() if environ.get(k) != v]
+    program = program_argv(node, find_package)
+    params_file = None
+    if plan.node_params(node):  # the supervisor writes a file only then
+        process = process_name(node, plan.nodes.index(node) + 1)
+        params_file = RunFiles(RUN_ID, log_base(environ) / RUN_ID).params_file(process)
+    env = dict(node.env)
+    assignments = [f"{k}={shell_quote(v)}" for k, v in env.items() if environ.get(k) != v]
+    argv = launch_argv(plan, node, program, params_file)
+    return " ".join([*assignments, shell_join(argv)]) + "\n"
+
+
+def launch_argv(
+    plan: LaunchPlan, node: Node, program: Sequence[str], params_file: Path | None
+) -> list[str]:
+    """`[launch-prefix] PROGRAM --ros-args ...`, as spawn.node_spec puts it
+    together (tests/unit/test_launch_loader.py holds the two equal)."""
     prefix = shlex.split(node.launch_prefix) if node.launch_prefix else []
-    remaps = [f"{source}:={target}" for source, target in node.remaps]
-    words = [
-        *assignments,
-        *prefix,
-        *program_for(node),
-        *shlex.split(node.args),
-        *remaps,
-        f"__name:={node.name}",
-    ]
-    return " ".join(words) + "\n"
+    return [*prefix, *program, *ros2_arguments(plan, node, params_file)]

@@ -54,6 +54,10 @@ def include_tag(ld: _Loader, element: Element, scope: Scope) -> None:
     passed = list(child.args)
     origin = scope.origin(line_of(element))
     path = Path(file_text)
+    cycle = _include_cycle(origin, absolute(path))
+    if cycle:
+        raise ld.error(scope, element, cycle, "a launch file cannot include itself, "
+                       "directly or through other files: remove one of those <include>s")
     depth = _depth(origin)
     if depth > MAX_INCLUDE_DEPTH:
         raise ld.error(scope, element, f"includes nested more than {MAX_INCLUDE_DEPTH} deep",
@@ -87,6 +91,23 @@ def include_arg(ld: _Loader, element: Element, parent_view: Scope, child: Scope)
         child.declare_arg(name, value, default)
     except ScopeError as error:
         raise ld.error(parent_view, element, str(error)) from None
+
+
+def _include_cycle(origin: Origin, target: Path) -> str | None:
+    """`a.launch includes b.launch which includes a.launch` when `target` is
+    already being read (`origin`: the <include> tag's place), else None.
+    Found before the file is read again, not when the nesting gets too deep."""
+    chain: list[Path] = []  # the files being read, innermost first
+    current: Origin | None = origin
+    while current is not None:
+        chain.append(current.file)
+        current = current.included_from
+    if target not in chain:
+        return None
+    if chain[0] == target:
+        return f"{target.name} includes itself"
+    files = [p.name for p in reversed(chain[: chain.index(target) + 1])]
+    return " which includes ".join([f"{files[0]} includes {files[1]}", *files[2:], target.name])
 
 
 def _depth(origin: Origin) -> int:

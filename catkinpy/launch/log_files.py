@@ -17,6 +17,8 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
+from catkinpy.launch.plan import Node
+
 
 def new_run_id() -> str:
     """A run id like roslaunch's: a random UUID."""
@@ -35,6 +37,11 @@ def log_base(env: Mapping[str, str]) -> Path:
     if env.get("ROS_LOG_DIR"):
         return Path(env["ROS_LOG_DIR"])
     return ros_home(env) / "log"
+
+
+def process_name(node: Node, counter: int) -> str:
+    """roslaunch's `<ns/name>-<n>`, n counting the launch's nodes from 1."""
+    return f"{node.full_name}-{counter}".lstrip("/")
 
 
 def log_name(process_name: str) -> str:

@@ -10,6 +10,8 @@ from pathlib import Path
 from catkinpy.errors import LaunchError
 from catkinpy.launch.params import ParamValue
 
+MAX_SHOWN_HOPS = 4  # `included from` places an Origin prints in full
+
 
 @dataclass(frozen=True)
 class Origin:
@@ -20,12 +22,16 @@ class Origin:
     included_from: Origin | None = None
 
     def __str__(self) -> str:
-        text = f"{self.file}:{self.line}"
+        hops = []
         parent = self.included_from
         while parent is not None:
-            text += f" included from {parent.file}:{parent.line}"
+            hops.append(f" included from {parent.file}:{parent.line}")
             parent = parent.included_from
-        return text
+        if len(hops) > MAX_SHOWN_HOPS:  # the nearest includes and the root file tell where
+            kept = MAX_SHOWN_HOPS // 2
+            hidden = len(hops) - 2 * kept
+            hops[kept:-kept] = [f" ... ({hidden} more includes)"]
+        return f"{self.file}:{self.line}" + "".join(hops)
 
 
 @dataclass(frozen=True)

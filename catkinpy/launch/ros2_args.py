@@ -95,5 +95,24 @@ def ros2_command_lines(plan: LaunchPlan) -> str:
     for node in plan.nodes:
         env = [f"{key}={value}" for key, value in node.env]
         words = [*env, node.package, node.executable, *ros2_arguments(plan, node)]
-        lines.append(f"{node.full_name}: {shlex.join(words)}")
+        lines.append(f"{node.full_name}: {shell_join(words)}")
     return "\n".join(lines) + "\n"
+
+
+# Characters a double-quoted shell word still gives a meaning to (`!`: bash history).
+_DOUBLE_QUOTE_SPECIAL = frozenset('"$`\\!')
+
+
+def shell_quote(word: str) -> str:
+    """`word` as a shell reads it back, readably: shlex.quote, except that a
+    word holding single quotes goes in double quotes when nothing else in it
+    is special there (`folder:=''` → `"folder:=''"`, not shlex's
+    `'folder:='"'"''"'"''`)."""
+    quoted = shlex.quote(word)
+    if "'" in word and quoted != word and not _DOUBLE_QUOTE_SPECIAL & set(word):
+        return f'"{word}"'
+    return quoted
+
+
+def shell_join(words: list[str]) -> str:
+    return " ".join(shell_quote(word) for word in words)

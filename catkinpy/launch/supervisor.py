@@ -25,7 +25,7 @@ from pathlib import Path
 from catkinpy.errors import CatkinpyError, LaunchError
 from catkinpy.fsutil import atomic_write
 from catkinpy.launch.console import Console
-from catkinpy.launch.log_files import RunFiles, create_run_files
+from catkinpy.launch.log_files import RunFiles, create_run_files, process_name
 from catkinpy.launch.param_files import global_params_file, node_params_file
 from catkinpy.launch.plan import LaunchPlan, Node
 from catkinpy.launch.rosparam_commands import apply_rosparam_commands
@@ -100,7 +100,7 @@ def _run(
     def node_specs() -> Iterator[ProcessSpec]:
         # Resolved one at a time, as roslaunch does: an error shows where it happens.
         for counter, node in enumerate(plan.nodes, start=1):
-            name = _process_name(node, counter)
+            name = process_name(node, counter)
             try:
                 yield _node_spec(plan, node, name, finder, environ, cwd, files, supervisor)
             except CatkinpyError as error:
@@ -118,11 +118,6 @@ def _default_finder(cwd: Path, environ: Mapping[str, str]) -> PackageFinder:
     from catkinpy.workspace.index import find_package
 
     return lambda name: find_package(name, cwd=cwd, env=environ)
-
-
-def _process_name(node: Node, counter: int) -> str:
-    """roslaunch's `<ns/name>-<n>`, n counting the launch's nodes from 1."""
-    return f"{node.full_name}-{counter}".lstrip("/")
 
 
 def _param_server(

@@ -57,8 +57,9 @@ def test_args_of_image_saver(capsys: pytest.CaptureFixture[str]) -> None:
                             "/image_saver")
     assert (code, err) == (0, "")
     source = PKGS / "image_view" / "scripts" / "image_saver"
-    assert out == (f"{sys.executable} -m catkinpy.ros.node_exec {source} "
-                   "/image:=/camera/rgb/image_raw __name:=image_saver\n")
+    params = "/home/learner/.ros/log/<run_id>/image_saver-1-params.yaml"
+    assert out == (f"{sys.executable} {source} --ros-args -r __node:=image_saver "
+                   f"-r /image:=/camera/rgb/image_raw --params-file '{params}'\n")
 
 
 def test_ros_args_translate_each_node(capsys: pytest.CaptureFixture[str]) -> None:
@@ -72,6 +73,73 @@ def test_ros_args_translate_each_node(capsys: pytest.CaptureFixture[str]) -> Non
         "-r /image:=/camera/rgb/image_raw "
         "-p filename_format:=/home/learner/ros_workspace/image%04d.%s -p save_all_image:=false"
     )
+
+
+def test_ros_args_quote_an_empty_string_readably(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    path = tmp_path / "t.launch"
+    path.write_text('<launch><node pkg="demo_pkg" type="talker" name="n">'
+                    '<param name="folder" value=""/><param name="say" value="it is $HOME"/>'
+                    "</node></launch>")
+    code, out, _ = launch(capsys, str(path), "--ros-args")
+    assert code == 0
+    assert out == ("/n: demo_pkg talker --ros-args -r __node:=n "
+                   "-p \"folder:=''\" -p 'say:=it is $HOME'\n")
+
+
+def test_a_package_alone_asks_for_the_launch_file(capsys: pytest.CaptureFixture[str]) -> None:
+    code, out, err = launch(capsys, "tutorial_pkg", "--nodes")
+    assert (code, out) == (1, "")
+    assert err.splitlines() == [
+        "catkinpy launch: error: tutorial_pkg is a package: give the launch file too",
+        "  launch/image_saver.launch",
+        "  launch/tutorial_2.launch",
+        "  launch/tutorial_pkg_node.launch",
+        "hint: e.g. catkinpy launch tutorial_pkg image_saver.launch",
+    ]
+    code, _, err = launch(capsys, "no_such_pkg", "--nodes")
+    assert code == 1 and "launch file no_such_pkg does not exist" in err
+
+
+def package_with_launch_files(root: Path, *files: str) -> Path:
+    package = root / "src" / "multi_pkg"
+    package.mkdir(parents=True)
+    (package / "package.xml").write_text((PKGS / "demo_pkg" / "package.xml").read_text()
+                                         .replace("demo_pkg", "multi_pkg"))
+    (package / "CMakeLists.txt").write_text("project(multi_pkg)\n")
+    for name in files:
+        (package / name).parent.mkdir(parents=True, exist_ok=True)
+        (package / name).write_text('<launch><node pkg="demo_pkg" type="talker" '
+                                    f'name="{Path(name).parent.name or "top"}"/></launch>')
+    return package
+
+
+def test_launch_folder_first_else_only_one_match(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """launch/FILE wins; otherwise the one match, hidden and build folders
+    (copies of the file) not counted."""
+    package_with_launch_files(tmp_path, "test/x.launch", "launch/x.launch", "other/y.launch",
+                              ".hidden/y.launch", "build/y.launch", "devel/y.launch")
+    monkeypatch.setenv("ROS_PACKAGE_PATH", f"{tmp_path / 'src'}:{PKGS}")
+    assert launch(capsys, "multi_pkg", "x.launch", "--nodes") == (0, "/launch\n", "")
+    assert launch(capsys, "multi_pkg", "y.launch", "--nodes") == (0, "/other\n", "")
+
+
+def test_several_matches_are_an_error(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    package = package_with_launch_files(tmp_path, "b/z.launch", "a/z.launch")
+    monkeypatch.setenv("ROS_PACKAGE_PATH", f"{tmp_path / 'src'}:{PKGS}")
+    code, out, err = launch(capsys, "multi_pkg", "z.launch", "--nodes")
+    assert (code, out) == (1, "")
+    assert err.splitlines() == [
+        f"catkinpy launch: error: several files named z.launch in package multi_pkg ({package})",
+        "  a/z.launch",
+        "  b/z.launch",
+        f"hint: give the path of the one you mean, e.g. catkinpy launch {package / 'a/z.launch'}",
+    ]
 
 
 def test_warnings_on_stderr_output_on_stdout(capsys: pytest.CaptureFixture[str]) -> None:
@@ -185,5 +253,5 @@ def test_learner_workspace_with_bundled_camera_and_image_saver(
     assert (code, out, err) == (0, "/camera\n/tutorial_pkg_node\n/image_saver\n", "")
     code, out, _ = launch(capsys, "tutorial_pkg", "tutorial_2.launch", "--args",
                           "tutorial_pkg_node")
-    assert out == (f"{sys.executable} -m catkinpy.ros.node_exec "
-                   f"{package / 'src' / 'tutorial_pkg_node.py'} __name:=tutorial_pkg_node\n")
+    assert out == (f"{sys.executable} {package / 'src' / 'tutorial_pkg_node.py'} "
+                   "--ros-args -r __node:=tutorial_pkg_node\n")

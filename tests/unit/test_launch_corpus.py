@@ -5,6 +5,7 @@ fails with its expected `file:line` message and a hint."""
 
 from __future__ import annotations
 
+import shlex
 from pathlib import Path
 
 import pytest
@@ -12,7 +13,7 @@ import pytest
 from catkinpy.errors import LaunchError
 from catkinpy.launch import dump
 from catkinpy.launch.loader import load_launch
-from catkinpy.launch.plan import LaunchPlan
+from catkinpy.launch.plan import LaunchPlan, Node
 
 CORPUS = Path(__file__).resolve().parent.parent / "launch_corpus"
 ENVIRON = {"HOME": "/home/learner", "PATH": "/usr/bin:/bin"}
@@ -80,13 +81,27 @@ def test_tutorial_gazebo_branch_includes_rosbot_not_astra() -> None:
     assert "astra.launch" in [p.name for p in default.files]
 
 
+def ros1_command_line(plan: LaunchPlan, node: Node) -> str:
+    """The line roslaunch's `--args NODE` prints for `node`, from the plan's
+    fields: its env (ROS_NAMESPACE first), launch-prefix, PROGRAM, args,
+    remaps and `__name:=` (catkinpy's --args prints its own command instead)."""
+    env = {"ROS_NAMESPACE": node.namespace.rstrip("/")} if node.namespace != "/" else {}
+    env.update(node.env)
+    words = [f'{k}="{v}"' for k, v in env.items() if ENVIRON.get(k) != v]
+    words += shlex.split(node.launch_prefix or "")
+    words += ["PROGRAM", *shlex.split(node.args)]
+    words += [f"{source}:={target}" for source, target in node.remaps]
+    return " ".join([*words, f"__name:={node.name}"]) + "\n"
+
+
 @pytest.mark.parametrize("name", CASES)
-def test_args_of_every_node_match_roslaunch(name: str) -> None:
-    """`--args NODE`: environment, launch-prefix, args, remaps, __name, as
-    roslaunch printed them (its executable path recorded as PROGRAM)."""
+def test_node_fields_match_roslaunch_args(name: str) -> None:
+    """What roslaunch's `--args NODE` printed (environment, launch-prefix,
+    args, remaps, name; the executable recorded as PROGRAM) is what the plan
+    holds for each node."""
     plan = load("cases", name)
     lines = expected(f"{name}.args").splitlines(keepends=True)
     assert len(lines) == len(plan.nodes)
     for line in lines:
         node, want = line.split("\t", 1)
-        assert dump.node_args(plan, node, lambda n: ["PROGRAM"], ENVIRON) == want
+        assert ros1_command_line(plan, plan.find_node(node)) == want

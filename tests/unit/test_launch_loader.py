@@ -3,6 +3,8 @@ env, node attributes, anon names, clear_params, rosparam commands, files."""
 
 from __future__ import annotations
 
+import shlex
+import sys
 from pathlib import Path
 
 import pytest
@@ -11,6 +13,9 @@ from catkinpy.errors import LaunchError
 from catkinpy.launch import dump
 from catkinpy.launch.loader import load_launch, parse_cli_args
 from catkinpy.launch.plan import LaunchPlan
+from catkinpy.launch.spawn import node_spec
+from catkinpy.workspace.index import find_package
+from catkinpy.workspace.model import Package
 
 CORPUS = Path(__file__).resolve().parent.parent / "launch_corpus"
 
@@ -39,24 +44,43 @@ def test_remaps_and_env_flow_to_later_nodes_and_later_remap_replaces() -> None:
     assert third.launch_prefix == "nice -n 5"
 
 
-def test_args_output_in_roslaunch_format() -> None:
-    """Checked against `roslaunch --args /grp/second remaps_env.launch`:
-    ROS_NAMESPACE="/grp" GLOBAL_ENV="g" <exe> --flag value _rate:=5
-    image:=/other/image scan:=/base_scan __name:=second"""
-    plan = load_launch(CORPUS / "cases" / "remaps_env.launch", [], find, environ={})
-    text = dump.node_args(plan, "/grp/second", lambda node: ["EXE"], {})
+def corpus_package(name: str) -> Package:
+    return find_package(name, env={"ROS_PACKAGE_PATH": str(CORPUS / "pkgs")})
+
+
+def test_args_is_the_command_the_supervisor_runs(tmp_path: Path) -> None:
+    """`--args NODE`: the node's <env> entries not already set, then the argv
+    spawn.node_spec gives the supervisor (with the run's params file)."""
+    path = tmp_path / "t.launch"
+    path.write_text('<launch><env name="GLOBAL_ENV" value="g h"/>\n'
+                    '<node pkg="demo_pkg" type="talker" name="a"/>\n'
+                    '<group ns="grp"><node pkg="demo_pkg" type="talker" name="b" '
+                    'launch-prefix="nice -n 5" args="--flag _rate:=5">'
+                    '<remap from="in" to="/out"/><param name="folder" value=""/></node>'
+                    "</group></launch>")
+    plan = load_launch(path, [], find, environ={})
+    program = [sys.executable, str(CORPUS / "pkgs" / "demo_pkg" / "scripts" / "talker")]
+    environ = {"HOME": "/home/learner", "GLOBAL_ENV": "g h"}
+    assert dump.node_args(plan, "a", corpus_package, environ) == shlex.join(
+        [*program, "--ros-args", "-r", "__node:=a"]
+    ) + "\n"
+    params = "/home/learner/.ros/log/<run_id>/grp-b-2-params.yaml"
+    text = dump.node_args(plan, "/grp/b", corpus_package, {"HOME": "/home/learner"})
     assert text == (
-        'ROS_NAMESPACE="/grp" GLOBAL_ENV="g" EXE --flag value _rate:=5 '
-        "image:=/other/image scan:=/base_scan __name:=second\n"
+        "GLOBAL_ENV='g h' nice -n 5 " + shlex.join(program) + " --ros-args -r __node:=b "
+        f"-r __ns:=/grp -r in:=/out --params-file '{params}' -- --flag --ros-args -p rate:=5\n"
     )
-    third = dump.node_args(plan, "third", lambda node: ["EXE"], {"GLOBAL_ENV": "g"})
-    assert third == "nice -n 5 EXE image:=/other/image __name:=third\n"
+    node = plan.nodes[1]
+    spec = node_spec(plan, node, "grp/b-2", program, {"HOME": str(tmp_path)}, tmp_path,
+                     Path(params))
+    assert dump.launch_argv(plan, node, program, Path(params)) == spec.argv
+    assert shlex.split(text)[1:] == spec.argv  # what the shell reads back
 
 
 def test_args_of_unknown_node_lists_the_names() -> None:
     plan = load_launch(CORPUS / "cases" / "remaps_env.launch", [], find, environ={})
     with pytest.raises(LaunchError) as caught:
-        dump.node_args(plan, "/nope", lambda node: ["EXE"], {})
+        dump.node_args(plan, "/nope", corpus_package, {})
     assert "cannot find node named [/nope]" in caught.value.message
     assert "* /grp/second" in caught.value.details
 
@@ -127,11 +151,43 @@ def test_cli_args_must_be_name_value() -> None:
         parse_cli_args(["nonsense"])
 
 
-def test_include_cycle_is_an_error(tmp_path: Path) -> None:
+def test_self_include_is_found_before_reading_the_file_again(tmp_path: Path) -> None:
     with pytest.raises(LaunchError) as caught:
-        load_text(tmp_path, '<launch><include file="$(dirname)/t.launch"/></launch>')
-    assert "nested more than" in caught.value.message
-    assert "included from" in caught.value.message
+        load_text(tmp_path, '<launch>\n<include file="$(dirname)/t.launch"/></launch>')
+    assert caught.value.message == (
+        f"{tmp_path / 't.launch'}:2: <include>: t.launch includes itself"
+    )
+
+
+def test_include_cycle_names_its_files(tmp_path: Path) -> None:
+    (tmp_path / "b.launch").write_text('<launch>\n\n<include file="$(dirname)/c.launch"/>'
+                                       "</launch>")
+    (tmp_path / "c.launch").write_text('<launch><include file="$(dirname)/a.launch"/></launch>')
+    with pytest.raises(LaunchError) as caught:
+        load_text(tmp_path, '<launch>\n<include file="$(dirname)/b.launch"/></launch>',
+                  name="a.launch")
+    a, b, c = (tmp_path / f"{n}.launch" for n in "abc")
+    assert caught.value.message == (
+        f"{c}:1 included from {b}:3 included from {a}:2: <include>: "
+        "a.launch includes b.launch which includes c.launch which includes a.launch"
+    )
+
+
+def test_a_long_include_chain_prints_its_ends(tmp_path: Path) -> None:
+    """40 files each including the next: the error in the last names the two
+    nearest includes and the two outermost, not all 39."""
+    for i in range(40):
+        (tmp_path / f"d{i}.launch").write_text(
+            f'<launch><include file="$(dirname)/d{i + 1}.launch"/></launch>'
+        )
+    (tmp_path / "d30.launch").write_text('<launch>\n<node name="x"/></launch>')
+    with pytest.raises(LaunchError) as caught:
+        load_launch(tmp_path / "d0.launch", [], find, environ={})
+    d = [tmp_path / f"d{i}.launch:1" for i in range(30)]
+    assert caught.value.message.startswith(
+        f"{tmp_path / 'd30.launch'}:2 included from {d[29]} included from {d[28]} "
+        f"... (26 more includes) included from {d[1]} included from {d[0]}: <node>: "
+    )
 
 
 def test_duplicate_node_from_an_include_names_both_places(tmp_path: Path) -> None:
