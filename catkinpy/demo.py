@@ -14,7 +14,11 @@ def main() -> int:
     def emit(line: str) -> None:
         print(line, flush=True)
 
-    result = run_demo(emit)
+    try:
+        result = run_demo(emit)
+    except KeyboardInterrupt:  # Ctrl-C, SIGTERM or SIGHUP: everything is stopped by now
+        print("Demo stopped.", file=sys.stderr)
+        return 130
     print()
     if result.ok:
         print(f"Demo passed: every step behaved ({result.seconds:.0f} s).")

@@ -6,6 +6,11 @@ init_workspace, make, create_pkg, then `tutorial apply N --yes` and
 `tutorial check N` for every step, and finally the tutorial's launch file
 with the camera and the image saver, a call of the node's service, and
 Ctrl-C. Lines go to `emit`; the result says whether every part behaved.
+
+Every command runs in its own session (SIGKILLed by the kernel if the demo
+dies first); SIGINT, SIGTERM and SIGHUP to the demo are a KeyboardInterrupt,
+so that the running command is stopped (SIGINT, SIGTERM, then SIGKILL for
+its group) and the temporary HOME removed before it ends.
 """
 
 from __future__ import annotations
@@ -13,7 +18,6 @@ from __future__ import annotations
 import os
 import re
 import shlex
-import signal
 import subprocess
 import sys
 import tempfile
@@ -25,6 +29,8 @@ from pathlib import Path
 Emit = Callable[[str], None]
 COMMAND_TIMEOUT = 90.0
 LAUNCH_SAVE_TIMEOUT = 30.0
+STOP_WAIT = 5.0  # seconds a stopped command gets after SIGINT, then after SIGTERM
+LAUNCH_STOP_WAIT = 15.0  # after the launch's Ctrl-C: it stops its nodes first
 BRIGHTNESS_LINES_SHOWN = 3
 CLEAN_VARS = ("ROS_PACKAGE_PATH", "CATKINPY_WORKSPACES", "CATKINPY_TUTORIAL_DOMAIN_ID")
 
@@ -69,22 +75,27 @@ class Demo:
 
     def catkinpy(self, words: Sequence[str], cwd: Path, expect: int = 0) -> str:
         """Run `catkinpy WORDS` in `cwd`, show it and its output; its output."""
+        from catkinpy.launch.spawn import start_in_session, stop_group
+
         self.emit(f"$ catkinpy {shlex.join(words)}")
+        argv = [sys.executable, "-m", "catkinpy", *words]
+        child = start_in_session(argv, cwd, self.env, subprocess.PIPE, subprocess.STDOUT)
         try:
-            done = subprocess.run(
-                [sys.executable, "-m", "catkinpy", *words], cwd=cwd, env=self.env,
-                stdout=subprocess.PIPE, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
-                text=True, timeout=COMMAND_TIMEOUT,
-            )  # fmt: skip
-        except subprocess.TimeoutExpired:
+            data, _ = child.communicate(timeout=COMMAND_TIMEOUT)
+        except BaseException as error:  # a timeout, or the demo itself stopped
+            stop_group(child, STOP_WAIT, STOP_WAIT)
+            if child.stdout is not None:
+                child.stdout.close()
+            if not isinstance(error, subprocess.TimeoutExpired):
+                raise
             self.emit(f"(no answer within {COMMAND_TIMEOUT:.0f} s)")
             self.result.fail(f"catkinpy {shlex.join(words)}: timed out")
             return ""
-        output = done.stdout.replace(str(self.home), "~")
+        output = data.decode(errors="replace").replace(str(self.home), "~")
         for line in output.rstrip("\n").splitlines():
             self.emit(line)
-        if done.returncode != expect:
-            self.result.fail(f"catkinpy {shlex.join(words)}: exit status {done.returncode}")
+        if child.returncode != expect:
+            self.result.fail(f"catkinpy {shlex.join(words)}: exit status {child.returncode}")
         return output
 
     def cd(self, path: Path) -> Path:
@@ -109,18 +120,17 @@ class Demo:
             self.catkinpy(["tutorial", "check", str(step.number)], self.workspace)
 
     def launch(self) -> None:
+        from catkinpy.launch.spawn import start_in_session, stop_group
+
         self.emit("")
         self.emit("# The tutorial's launch file: camera, your node and the image saver")
         self.catkinpy(["make"], self.workspace)
         words = ["launch", "tutorial_pkg", "tutorial_2.launch"]
         self.emit(f"$ catkinpy {shlex.join(words)}")
         log = self.home / "launch.log"
+        argv = [sys.executable, "-m", "catkinpy", *words]
         with log.open("wb") as handle:
-            launch = subprocess.Popen(
-                [sys.executable, "-m", "catkinpy", *words], cwd=self.workspace, env=self.env,
-                stdout=handle, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
-                start_new_session=True,
-            )  # fmt: skip
+            launch = start_in_session(argv, self.workspace, self.env, handle, subprocess.STDOUT)
         try:
             saved = self._wait_saved(launch)
             self._show_launch_output(log, partial=True)
@@ -133,8 +143,8 @@ class Demo:
             if not re.search(r'message: "?Saved images: [1-9]', answer):
                 self.result.fail("the node's service did not report saved images")
             self.emit("(Ctrl-C in the launch terminal)")
-        finally:
-            status = self._interrupt(launch)
+        finally:  # Ctrl-C, as the learner would
+            status = stop_group(launch, LAUNCH_STOP_WAIT, STOP_WAIT)
         self._show_launch_output(log, partial=False)
         images = sorted(p.name for p in self.workspace.glob("image*.jpg"))
         self.emit(f"$ ls {self.shown(self.workspace)}/image*.jpg")
@@ -143,26 +153,14 @@ class Demo:
             self.result.fail(f"catkinpy launch exited with status {status} after Ctrl-C")
 
     def _wait_saved(self, launch: subprocess.Popen[bytes]) -> bool:
+        from catkinpy.launch.spawn import poll_group
+
         deadline = time.monotonic() + LAUNCH_SAVE_TIMEOUT
-        while time.monotonic() < deadline and launch.poll() is None:
+        while time.monotonic() < deadline and poll_group(launch) is None:
             if any(self.workspace.glob("image*.jpg")):
                 return True
             time.sleep(0.2)
         return any(self.workspace.glob("image*.jpg"))
-
-    def _interrupt(self, launch: subprocess.Popen[bytes]) -> int | None:
-        if launch.poll() is None:
-            os.killpg(launch.pid, signal.SIGINT)
-            try:
-                return launch.wait(timeout=15)
-            except subprocess.TimeoutExpired:
-                pass
-        try:
-            os.killpg(launch.pid, signal.SIGKILL)
-        except (ProcessLookupError, PermissionError):
-            pass
-        launch.wait()
-        return launch.returncode
 
     def _show_launch_output(self, log: Path, partial: bool) -> None:
         """The launch's output so far (up to its first Brightness lines), or
@@ -198,9 +196,20 @@ def _folded(count: int) -> str:
 
 
 def run_demo(emit: Emit, home: Path | None = None) -> DemoResult:
-    """Run the whole tutorial in a temporary HOME (or `home`)."""
+    """Run the whole tutorial in a temporary HOME (or `home`). Raises
+    KeyboardInterrupt on SIGINT, SIGTERM or SIGHUP, once all is stopped."""
+    from catkinpy.launch.stop_signals import stop_signals
+
     started = time.monotonic()
-    with tempfile.TemporaryDirectory(prefix="catkinpy-demo-") as folder:
+    stopping: list[bool] = []
+
+    def stop() -> None:
+        # Once: a second signal must not cut the cleanup short.
+        if not stopping:
+            stopping.append(True)
+            raise KeyboardInterrupt
+
+    with stop_signals(stop), tempfile.TemporaryDirectory(prefix="catkinpy-demo-") as folder:
         demo = Demo(Path(home or folder), emit)
         emit(f"(a fresh HOME: {demo.home}, ROS_DOMAIN_ID={demo.env['ROS_DOMAIN_ID']})")
         demo.steps()

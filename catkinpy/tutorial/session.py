@@ -5,22 +5,24 @@ devel relay, and the rclpy probe (catkinpy/ros/tutorial_probe.py) that looks
 at the graph.
 
 Everything runs on a private ROS_DOMAIN_ID with localhost discovery, each
-process in its own session, and is stopped on exit (SIGINT, then SIGKILL for
-the whole process group), whatever happened.
+process in its own session (started as the launch supervisor starts its
+nodes: SIGKILLed by the kernel if catkinpy dies first), and is stopped on
+exit (SIGINT, SIGTERM, then SIGKILL for the whole process group), whatever
+happened: SIGINT, SIGTERM and SIGHUP (the terminal closed) to catkinpy are a
+KeyboardInterrupt while the session is open, so its exit still runs.
 """
 
 from __future__ import annotations
 
 import json
-import os
 import random
 import re
-import signal
 import subprocess
 import sys
 import tempfile
 import time
 from collections.abc import Mapping, Sequence
+from contextlib import AbstractContextManager
 from dataclasses import dataclass, field
 from pathlib import Path
 from types import TracebackType
@@ -31,7 +33,7 @@ from catkinpy.errors import TutorialError
 DOMAIN_VAR = "CATKINPY_TUTORIAL_DOMAIN_ID"
 CAMERA_SIZE = ("160", "120")  # small frames: the brightness is the same, the CPU cost is not
 CAMERA_RATE = "60.0"  # 100 frames (the node's save period) in under 2 s
-STOP_TIMEOUT = 3.0
+STOP_TIMEOUT = 3.0  # seconds after SIGINT, then as long again after SIGTERM
 
 
 def free_domain_id(env: Mapping[str, str]) -> int:
@@ -62,7 +64,9 @@ class Started:
             return ""
 
     def exited(self) -> int | None:
-        return self.popen.poll()
+        from catkinpy.launch.spawn import poll_group
+
+        return poll_group(self.popen)
 
     def last_lines(self, count: int = 3) -> str:
         """What the process said last: for a Python traceback, the place in
@@ -84,11 +88,13 @@ class Session:
     base_env: Mapping[str, str]
     brightness: int = field(default_factory=lambda: random.randint(40, 210))
     started: list[Started] = field(default_factory=list)
-    probe: subprocess.Popen[str] | None = None
+    probe: subprocess.Popen[bytes] | None = None
 
     def __post_init__(self) -> None:
         from catkinpy.ros.process import node_environment
 
+        self._closing = False  # stop signals no longer interrupt
+        self._signals: AbstractContextManager[None] | None = None
         self._tmp = tempfile.TemporaryDirectory(prefix="catkinpy-tutorial-")
         self.folder = Path(self._tmp.name)
         self.images = self.folder / "images"
@@ -101,12 +107,11 @@ class Session:
 
     # -- processes -----------------------------------------------------------
     def _start(self, label: str, argv: Sequence[str]) -> Started:
+        from catkinpy.launch.spawn import start_in_session
+
         log = self.folder / f"{label}.log"
         with log.open("wb") as handle:
-            popen = subprocess.Popen(
-                list(argv), cwd=self.workspace, env=self.env, stdout=handle,
-                stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL, start_new_session=True,
-            )  # fmt: skip
+            popen = start_in_session(argv, self.workspace, self.env, handle, subprocess.STDOUT)
         started = Started(label, popen, log)
         self.started.append(started)
         return started
@@ -139,37 +144,24 @@ class Session:
         return self._start(f"node_{len(self.started)}", [str(relay), *args])
 
     def stop(self, started: Started) -> None:
-        popen = started.popen
-        if popen.poll() is None:
-            try:
-                os.killpg(popen.pid, signal.SIGINT)
-            except ProcessLookupError:
-                pass
-            try:
-                popen.wait(timeout=STOP_TIMEOUT)
-            except subprocess.TimeoutExpired:
-                pass
-        try:  # also whatever the process left in its group
-            os.killpg(popen.pid, signal.SIGKILL)
-        except (ProcessLookupError, PermissionError):
-            pass
-        try:
-            popen.wait(timeout=STOP_TIMEOUT)
-        except subprocess.TimeoutExpired:
-            pass
+        """Stop the process and whatever it left in its group."""
+        from catkinpy.launch.spawn import stop_group
+
+        stop_group(started.popen, STOP_TIMEOUT, STOP_TIMEOUT)
 
     # -- probe ---------------------------------------------------------------
-    def _probe(self) -> subprocess.Popen[str]:
+    def _probe(self) -> subprocess.Popen[bytes]:
+        from catkinpy.launch.spawn import start_in_session
+
         if self.probe is None:
-            self.probe = subprocess.Popen(
-                [sys.executable, "-m", "catkinpy.ros.tutorial_probe"], env=self.env,
+            self.probe = start_in_session(
+                [sys.executable, "-m", "catkinpy.ros.tutorial_probe"], self.workspace, self.env,
                 stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
-                text=True, start_new_session=True,
             )  # fmt: skip
             self._read(self.probe, 30.0)
         return self.probe
 
-    def _read(self, probe: subprocess.Popen[str], timeout: float) -> dict[str, Any]:
+    def _read(self, probe: subprocess.Popen[bytes], timeout: float) -> dict[str, Any]:
         assert probe.stdout is not None
         import selectors
 
@@ -187,9 +179,9 @@ class Session:
     def ask(self, op: str, **request: Any) -> dict[str, Any]:
         """One probe request (see tutorial_probe.py); its JSON answer."""
         probe = self._probe()
-        stdin: IO[str] | None = probe.stdin
+        stdin: IO[bytes] | None = probe.stdin
         assert stdin is not None
-        stdin.write(json.dumps({"op": op, **request}) + "\n")
+        stdin.write((json.dumps({"op": op, **request}) + "\n").encode())
         stdin.flush()
         return self._read(probe, float(request.get("timeout", 5.0)) * 2 + 10.0)
 
@@ -207,24 +199,36 @@ class Session:
 
     # -- lifetime ------------------------------------------------------------
     def close(self) -> None:
+        from catkinpy.launch.spawn import poll_group, stop_group, wait_group
+
+        self._closing = True
         if self.probe is not None:
-            if self.probe.poll() is None and self.probe.stdin is not None:
+            if poll_group(self.probe) is None and self.probe.stdin is not None:
                 try:
-                    self.probe.stdin.write('{"op": "quit"}\n')
+                    self.probe.stdin.write(b'{"op": "quit"}\n')
                     self.probe.stdin.close()
-                    self.probe.wait(timeout=STOP_TIMEOUT)
-                except (OSError, subprocess.TimeoutExpired):
+                except OSError:
                     pass
-            if self.probe.poll() is None:
-                os.killpg(self.probe.pid, signal.SIGKILL)
-                self.probe.wait()
+                wait_group(self.probe, STOP_TIMEOUT)
+            stop_group(self.probe, 1.0, 1.0)
             if self.probe.stdout is not None:
                 self.probe.stdout.close()
         for started in reversed(self.started):
             self.stop(started)
         self._tmp.cleanup()
 
+    def _stop_signal(self) -> None:
+        # Raised where the main thread is, so that __exit__ stops everything;
+        # once closing, another signal must not cut the cleanup short.
+        if not self._closing:
+            self._closing = True
+            raise KeyboardInterrupt
+
     def __enter__(self) -> Session:
+        from catkinpy.launch.stop_signals import stop_signals
+
+        self._signals = stop_signals(self._stop_signal)
+        self._signals.__enter__()
         return self
 
     def __exit__(
@@ -233,4 +237,9 @@ class Session:
         error: BaseException | None,
         tb: TracebackType | None,
     ) -> None:
-        self.close()
+        try:
+            self.close()
+        finally:
+            if self._signals is not None:
+                self._signals.__exit__(None, None, None)
+                self._signals = None
