@@ -1,7 +1,8 @@
 """`tutorial check` and `tutorial watch` killed by SIGTERM or SIGHUP (the
 terminal closed) in the middle of a check: no process of the check stays
 behind (camera, image saver, the learner's node, the graph probe) and the
-check's temporary folder is removed."""
+check's temporary folder is removed. Killed with SIGKILL, its processes
+still end (the parent-death signal); only the folder stays."""
 
 from __future__ import annotations
 
@@ -57,7 +58,11 @@ def left_behind(recorded: set[int], marker: str) -> dict[int, str]:
 @pytest.mark.timeout(120)
 @pytest.mark.parametrize(
     ("command", "step_id", "sig"),
-    [("check", "04_subscribe", signal.SIGTERM), ("watch", "07_service_client", signal.SIGHUP)],
+    [
+        ("check", "04_subscribe", signal.SIGTERM),
+        ("watch", "07_service_client", signal.SIGHUP),
+        ("check", "04_subscribe", signal.SIGKILL),
+    ],
 )
 def test_a_signalled_check_leaves_no_process_and_no_folder(
     command: str,
@@ -100,8 +105,9 @@ def test_a_signalled_check_leaves_no_process_and_no_folder(
         except AssertionError:
             pass
         assert left_behind(recorded, str(tmp_path)) == {}
-        assert list(tmp.glob("catkinpy-tutorial-*")) == []
-        assert "Traceback" not in run.output()
+        if sig != signal.SIGKILL:
+            assert list(tmp.glob("catkinpy-tutorial-*")) == []
+            assert "Traceback" not in run.output()
     finally:  # not even a failing run may leave them to the next tests
         for pid in left_behind(recorded, str(tmp_path)):
             os.kill(pid, signal.SIGKILL)
