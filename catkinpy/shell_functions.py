@@ -103,15 +103,40 @@ def _body(function: ShellFunction, catkinpy: str) -> str:
     return f'  {catkinpy} {" ".join(function.command)} "$@"\n'
 
 
+# Completion for bash and zsh (through zsh's bashcompinit, when the user's
+# zsh has its completion system). The bash-only syntax sits in eval strings
+# so that dash, reading the same file, only parses POSIX sh.
+_COMPLETION = """\
+_catkinpy_run() {{
+  {catkinpy} "$@"
+}}
+if [ -n "${{ZSH_VERSION:-}}" ]; then
+  eval 'if (( $+functions[compdef] )); then autoload -U +X bashcompinit && bashcompinit; fi'
+fi
+if [ -n "${{BASH_VERSION:-}}${{ZSH_VERSION:-}}" ] && command -v complete >/dev/null 2>&1; then
+  eval '_catkinpy_complete() {{
+    local IFS="
+"
+    COMPREPLY=($(CATKINPY_COMP_CWORD="$COMP_CWORD" _catkinpy_run _complete "${{COMP_WORDS[@]}}" \\
+      2>/dev/null))
+  }}'
+  complete -o default -F _catkinpy_complete catkinpy {names}
+fi
+"""
+
+
 def render_shell_functions(catkinpy: str | None = None, shell: str = "sh") -> str:
     """The definitions of every function of SHELL_FUNCTIONS for `shell`
-    (one of SHELLS; the text is the same POSIX sh for all three)."""
+    (one of SHELLS; the text is the same POSIX sh for all three), and the
+    completion of catkinpy and those names in bash and zsh."""
     if shell not in SHELLS:
         raise ValueError(f"unknown shell {shell!r}")
     command = catkinpy if catkinpy is not None else catkinpy_command()
     parts = [
         f"{function.name}() {{\n{_body(function, command)}}}\n" for function in SHELL_FUNCTIONS
     ]
+    names = " ".join(f.name for f in SHELL_FUNCTIONS if f.name not in ("roscore",))
+    parts.append(_COMPLETION.format(catkinpy=command, names=names))
     return "".join(parts)
 
 

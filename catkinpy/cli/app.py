@@ -130,6 +130,10 @@ def report_error(command: str, error: CatkinpyError) -> None:
 
 def run(argv: Sequence[str]) -> int:
     """Run the CLI on `argv`; return the exit code."""
+    if argv[:1] == ["_complete"]:  # shell completion: not a command of its own
+        from catkinpy.cli.complete_cmd import complete_main
+
+        return complete_main(argv[1:])
     register_all()
     command = _build_command(argv)
     try:

@@ -93,3 +93,18 @@ roscore() {
   echo "roscore: nothing to start: ROS 2 nodes find each other without a master"
   return 0
 }
+_catkinpy_run() {
+  /venv/bin/catkinpy "$@"
+}
+if [ -n "${ZSH_VERSION:-}" ]; then
+  eval 'if (( $+functions[compdef] )); then autoload -U +X bashcompinit && bashcompinit; fi'
+fi
+if [ -n "${BASH_VERSION:-}${ZSH_VERSION:-}" ] && command -v complete >/dev/null 2>&1; then
+  eval '_catkinpy_complete() {
+    local IFS="
+"
+    COMPREPLY=($(CATKINPY_COMP_CWORD="$COMP_CWORD" _catkinpy_run _complete "${COMP_WORDS[@]}" \
+      2>/dev/null))
+  }'
+  complete -o default -F _catkinpy_complete catkinpy catkin_init_workspace catkin_make catkin_create_pkg rosrun roslaunch rosnode rostopic rosservice rosparam rosmsg rossrv rospack roscd rqt_graph
+fi

@@ -1,0 +1,142 @@
+"""Shell completion: the candidates for each position, read from the
+workspace (and, for live names, the graph), and the shell functions that ask
+for them in bash, zsh and dash."""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import typer
+
+from catkinpy.cli.app import app, register_all
+from catkinpy.completion import COMMANDS, candidates
+from catkinpy.shell_functions import render_shell_functions
+from tests.support.bundled import camera_argv
+from tests.support.graph import GraphProbe
+from tests.support.procs import ProcessGroup
+from tests.support.trees import cmake_lists, make_tree, package_xml
+
+
+@pytest.fixture
+def workspace(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Path:
+    ws = tmp_path / "ws"
+    make_tree(
+        ws,
+        {
+            "src/CMakeLists.txt": "# toplevel\n",
+            "src/tutorial_pkg/package.xml": package_xml("tutorial_pkg"),
+            "src/tutorial_pkg/CMakeLists.txt": cmake_lists(
+                "tutorial_pkg", {"tutorial_pkg_node": "src/tutorial_pkg_node.py"}
+            ),
+            "src/tutorial_pkg/src/tutorial_pkg_node.py": "print('hi')\n",
+            "src/tutorial_pkg/launch/tutorial_2.launch": "<launch/>\n",
+            "src/tutorial_pkg/launch/image_saver.launch": "<launch/>\n",
+        },
+    )
+    monkeypatch.chdir(ws)
+    monkeypatch.delenv("ROS_PACKAGE_PATH", raising=False)
+    return ws
+
+
+def test_command_table_matches_the_cli() -> None:
+    register_all()
+    group = typer.main.get_command(app)
+    assert isinstance(group, typer.core.TyperGroup)
+    visible = {name: cmd for name, cmd in group.commands.items() if not cmd.hidden}
+    assert set(COMMANDS) == set(visible)
+    for name, sub in COMMANDS.items():
+        commands = getattr(visible[name], "commands", {})
+        assert set(sub) == {n for n, c in commands.items() if not c.hidden}, name
+
+
+def test_commands_packages_executables_and_launch_files(workspace: Path) -> None:
+    assert candidates(["catkinpy", "tu"], 1) == ["tutorial"]
+    assert candidates(["rosrun", "tut"], 1) == ["tutorial_pkg"]
+    assert "astra_launch" in candidates(["rosrun", ""], 1)  # the bundled underlay too
+    assert candidates(["rosrun", "tutorial_pkg", ""], 2) == ["tutorial_pkg_node"]
+    assert candidates(["catkinpy", "run", "astra_launch", ""], 3) == ["camera"]
+    assert candidates(["roslaunch", "tutorial_pkg", "i"], 2) == ["image_saver.launch"]
+    assert candidates(["roslaunch", "tutorial_pkg", "tutorial_2.launch", ""], 3) == []
+    assert candidates(["rospack", "f"], 1) == ["find"]
+    assert candidates(["rospack", "find", "tutorial_p"], 2) == ["tutorial_pkg"]
+    assert candidates(["roscd", "tutorial_p"], 1) == ["tutorial_pkg"]
+    assert candidates(["catkinpy", "make", "--pkg", "tu"], 3) == ["tutorial_pkg"]
+    assert candidates(["catkinpy", "create_pkg", "new_pkg", "tut"], 3) == ["tutorial_pkg"]
+    assert candidates(["catkinpy", "create_pkg", "tut"], 2) == []
+
+
+def test_groups_steps_interfaces_and_live_names(workspace: Path) -> None:
+    assert candidates(["rostopic", "e"], 1) == ["echo"]
+    assert candidates(["catkinpy", "tutorial", "check", "05"], 3) == ["05_param"]
+    assert candidates(["rosmsg", "show", "sensor_msgs/Im"], 2) == [
+        "sensor_msgs/Image", "sensor_msgs/Imu",
+    ]  # fmt: skip
+    assert "std_srvs/Trigger" in candidates(["rossrv", "show", "std_srvs/"], 2)
+    asked: list[str] = []
+
+    def live(kind: str) -> list[str]:
+        asked.append(kind)
+        return {"topics": ["/camera/rgb/image_raw", "/rosout"], "services": ["/a/save"]}[kind]
+
+    assert candidates(["rostopic", "echo", "/ca"], 2, live=live) == ["/camera/rgb/image_raw"]
+    assert candidates(["rosservice", "call", ""], 2, live=live) == ["/a/save"]
+    assert candidates(["rostopic", "echo", "/camera/rgb/image_raw", ""], 3, live=live) == []
+    assert asked == ["topics", "services"]
+
+
+def _complete_in(shell: list[str], script: str, cwd: Path, first: str = "") -> str:
+    """Run `first`, then the setup text, then `script` in `shell`."""
+    setup = first + render_shell_functions(f"{sys.executable} -m catkinpy")
+    env = {**os.environ, "PYTHONPATH": str(Path(__file__).resolve().parents[2])}
+    done = subprocess.run(
+        [*shell, setup + script], cwd=cwd, env=env, capture_output=True, text=True, timeout=60
+    )
+    assert done.returncode == 0, done.stderr
+    return done.stdout
+
+
+def test_bash_completes_rosrun(workspace: Path) -> None:
+    out = _complete_in(
+        ["bash", "-c"],
+        'COMP_WORDS=(rosrun tutorial_pkg ""); COMP_CWORD=2; _catkinpy_complete\n'
+        'printf "<%s>\\n" "${COMPREPLY[@]}"; complete -p roslaunch\n',
+        workspace,
+    )
+    assert out == (
+        "<tutorial_pkg_node>\ncomplete -o default -F _catkinpy_complete roslaunch\n"
+    )
+
+
+@pytest.mark.skipif(shutil.which("zsh") is None, reason="zsh is not installed")
+def test_zsh_completes_with_its_completion_system(workspace: Path) -> None:
+    out = _complete_in(
+        ["zsh", "-c"],
+        'COMP_WORDS=(roslaunch tutorial_pkg t); COMP_CWORD=2; _catkinpy_complete\n'
+        "print -l $COMPREPLY\n",
+        workspace,
+        first="autoload -U compinit && compinit -u\n",  # as a ~/.zshrc does before
+    )
+    assert out == "tutorial_2.launch\n"
+
+
+def test_dash_reads_the_same_file(workspace: Path) -> None:
+    assert _complete_in(["dash", "-c"] if shutil.which("dash") else ["sh", "-c"],
+                        "type rosrun >/dev/null && echo ok\n", workspace) == "ok\n"  # fmt: skip
+
+
+@pytest.mark.ros
+@pytest.mark.timeout(60)
+def test_live_topic_names_come_from_the_graph(procs: ProcessGroup, graph: GraphProbe) -> None:
+    procs.start(camera_argv(rate=5, width=8, height=6))
+    graph.wait_for_node("/camera")
+    done = subprocess.run(
+        [sys.executable, "-m", "catkinpy", "_complete", "rostopic", "echo", "/cam"],
+        env={**procs.env, "CATKINPY_COMP_CWORD": "2"}, capture_output=True, text=True,
+        timeout=30,
+    )  # fmt: skip
+    assert (done.returncode, done.stdout, done.stderr) == (0, "/camera/rgb/image_raw\n", "")
