@@ -91,10 +91,14 @@ def test_a_signalled_check_leaves_no_process_and_no_folder(
         lines = [cmdline(child) for child in children]
         return children if all(any(w in line for line in lines) for w in wanted) else None
 
-    wait_for(lambda: all_started() or run.popen.poll() is not None, 90, what="the check's nodes")
+    # The set seen at the moment all were up (the check restarts the learner's
+    # node between its checks, so asking again could miss one).
+    found = wait_for(
+        lambda: all_started() or run.popen.poll() is not None, 90, what="the check's nodes"
+    )
     assert run.popen.poll() is None, run.output()
-    recorded = all_started()
-    assert recorded, run.output()
+    assert isinstance(found, set) and found, run.output()
+    recorded: set[int] = found
     assert list(tmp.glob("catkinpy-tutorial-*")), "the check's folder is not where expected"
 
     try:
