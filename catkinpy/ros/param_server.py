@@ -83,7 +83,10 @@ def serve(values: Mapping[str, Any], ros_args: Sequence[str]) -> int:
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     finally:
-        try_shutdown()
+        try:  # rclpy's signal handler may be shutting down at this moment
+            try_shutdown()
+        except RuntimeError:
+            pass
     return 0
 
 

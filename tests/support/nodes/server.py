@@ -43,7 +43,10 @@ def main() -> None:
         pass
     finally:
         node.destroy_node()  # type: ignore[no-untyped-call]
-        try_shutdown()
+        try:  # rclpy's signal handler may be shutting down at this moment
+            try_shutdown()
+        except RuntimeError:
+            pass
 
 
 if __name__ == "__main__":

@@ -23,7 +23,10 @@ def main() -> None:
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     finally:
-        try_shutdown()
+        try:  # rclpy's signal handler may be shutting down at this moment
+            try_shutdown()
+        except RuntimeError:
+            pass
 
 
 if __name__ == "__main__":
