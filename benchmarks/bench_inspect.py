@@ -31,7 +31,9 @@ from benchmarks.results import Result, catkinpy_argv, user_environment  # noqa: 
 from catkinpy.ros.graph import local_participants  # noqa: E402
 from catkinpy.ros.process import node_environment  # noqa: E402
 
-BENCH_DOMAIN = 103  # clear of the tests' 1..100 and the other benchmarks' 101, 102
+# Benchmarks run one after another, so they share 101: the highest domain whose
+# ports stay below Linux's ephemeral range (catkinpy counts participants by port).
+BENCH_DOMAIN = 101
 NODES = REPO / "tests" / "support" / "nodes"
 CAMERA = REPO / "catkinpy" / "bundled" / "astra_launch" / "nodes" / "camera.py"
 EXPECTED = ["/camera", "/server", "/talker"]

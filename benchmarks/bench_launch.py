@@ -30,8 +30,8 @@ if str(REPO) not in sys.path:
 
 from benchmarks.results import Result, catkinpy_argv, repeat_count, user_environment  # noqa: E402
 
-# Outside the tests' domains (1..100) and bench_transport's (101).
-BENCH_DOMAIN = 102
+# Benchmarks run one after another, so they can share a domain.
+BENCH_DOMAIN = 101  # as bench_inspect: below the ephemeral port range
 NODES = ("/camera", "/tutorial_pkg_node", "/image_saver")
 STEPS = REPO / "tutorial_steps"
 TIMEOUT = 30.0

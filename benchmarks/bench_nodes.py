@@ -37,7 +37,7 @@ if str(REPO) not in sys.path:
 from benchmarks.results import Result, baseline, repeat_count  # noqa: E402
 from catkinpy.ros.process import node_environment  # noqa: E402
 
-BENCH_DOMAIN = "102"  # outside the tests' domains (1..100) and bench_transport's 101
+BENCH_DOMAIN = "101"  # outside the tests' 1..100, below the ephemeral port range
 ROLES = str(Path(__file__).resolve().parent / "nodes_roles.py")
 CAMERA = REPO / "catkinpy" / "bundled" / "astra_launch" / "nodes" / "camera.py"
 RATE = 30.0
