@@ -3,16 +3,14 @@
 
 from __future__ import annotations
 
-import shlex
-from collections.abc import Mapping, Sequence
-from pathlib import Path
+from collections.abc import Mapping
 
 import yaml
 
 from catkinpy.launch.log_files import RunFiles, log_base, process_name
-from catkinpy.launch.plan import LaunchPlan, Node
-from catkinpy.launch.ros2_args import ros2_arguments, shell_join, shell_quote
-from catkinpy.launch.spawn import PackageFinder, program_argv
+from catkinpy.launch.plan import LaunchPlan
+from catkinpy.launch.ros2_args import shell_join, shell_quote
+from catkinpy.launch.spawn import PackageFinder, launch_argv, program_argv
 
 RUN_ID = "<run_id>"  # in a params file's path: a run's id is only known when it starts
 
@@ -57,11 +55,3 @@ def node_args(
     argv = launch_argv(plan, node, program, params_file)
     return " ".join([*assignments, shell_join(argv)]) + "\n"
 
-
-def launch_argv(
-    plan: LaunchPlan, node: Node, program: Sequence[str], params_file: Path | None
-) -> list[str]:
-    """`[launch-prefix] PROGRAM --ros-args ...`, as spawn.node_spec puts it
-    together (tests/unit/test_launch_loader.py holds the two equal)."""
-    prefix = shlex.split(node.launch_prefix) if node.launch_prefix else []
-    return [*prefix, *program, *ros2_arguments(plan, node, params_file)]

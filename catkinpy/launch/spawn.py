@@ -89,6 +89,15 @@ def node_cwd(node: Node, program: list[str], env: Mapping[str, str], cwd: Path) 
     return home
 
 
+def launch_argv(
+    plan: LaunchPlan, node: Node, program: Sequence[str], params_file: Path | None
+) -> list[str]:
+    """`[launch-prefix] PROGRAM --ros-args ...`: the command line of `node`
+    (run by the supervisor, printed by `launch --args`)."""
+    prefix = shlex.split(node.launch_prefix) if node.launch_prefix else []
+    return [*prefix, *program, *ros2_arguments(plan, node, params_file)]
+
+
 def node_spec(
     plan: LaunchPlan,
     node: Node,
@@ -105,8 +114,7 @@ def node_spec(
     base = dict(environ)
     base.update(node.env)
     env = node_environment(base)
-    prefix = shlex.split(node.launch_prefix) if node.launch_prefix else []
-    argv = [*prefix, *program, *ros2_arguments(plan, node, params_file)]
+    argv = launch_argv(plan, node, program, params_file)
     return ProcessSpec(
         name=process_name,
         argv=argv,

@@ -13,7 +13,7 @@ from catkinpy.errors import LaunchError
 from catkinpy.launch import dump
 from catkinpy.launch.loader import load_launch, parse_cli_args
 from catkinpy.launch.plan import LaunchPlan
-from catkinpy.launch.spawn import node_spec
+from catkinpy.launch.spawn import launch_argv, node_spec
 from catkinpy.workspace.index import find_package
 from catkinpy.workspace.model import Package
 
@@ -73,7 +73,7 @@ def test_args_is_the_command_the_supervisor_runs(tmp_path: Path) -> None:
     node = plan.nodes[1]
     spec = node_spec(plan, node, "grp/b-2", program, {"HOME": str(tmp_path)}, tmp_path,
                      Path(params))
-    assert dump.launch_argv(plan, node, program, Path(params)) == spec.argv
+    assert launch_argv(plan, node, program, Path(params)) == spec.argv
     assert shlex.split(text)[1:] == spec.argv  # what the shell reads back
 
 
