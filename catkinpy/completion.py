@@ -33,6 +33,7 @@ COMMANDS: dict[str, tuple[str, ...]] = {
     "srv": ("list", "show"),
     "param": ("delete", "dump", "get", "list", "load", "set"),
     "tutorial": ("apply", "check", "list", "next", "show", "watch"),
+    "daemon": ("start", "status", "stop"),
 }
 
 # Which live names a subcommand's first argument is.
@@ -148,11 +149,12 @@ def _interfaces(kind: str) -> list[str]:
 
 
 def live_names(kind: str) -> list[str]:
-    """Topics, services or nodes of the running graph (joins it briefly)."""
-    from catkinpy.ros.graph import Graph
+    """Topics, services or nodes of the running graph (asked of the graph
+    daemon, which the first completion starts)."""
+    from catkinpy.ros.graph_view import open_view
 
-    with Graph("complete") as graph:
-        snapshot = graph.settle(deadline=1.0)
+    with open_view("complete") as graph:
+        snapshot = graph.settle()
     if kind == "topics":
         return list(snapshot.topics)
     if kind == "services":

@@ -16,9 +16,10 @@ import pytest
 
 from catkinpy.resources import fastdds_profile
 from catkinpy.ros.process import PROFILE_VARS, node_environment
+from tests.support.daemons import stop_domain_daemons
 from tests.support.graph import GraphProbe
 from tests.support.procs import ProcessGroup
-from tests.support.ros_domain import next_domain_id
+from tests.support.ros_domain import next_domain_id, release_domain
 
 REPO = Path(__file__).resolve().parent.parent
 CATKINPY = [sys.executable, "-m", "catkinpy"]
@@ -33,9 +34,10 @@ def home(tmp_path: Path) -> Path:
 
 
 @pytest.fixture
-def ros_env(home: Path, monkeypatch: pytest.MonkeyPatch) -> dict[str, str]:
+def ros_env(home: Path, monkeypatch: pytest.MonkeyPatch) -> Iterator[dict[str, str]]:
     """Environment for processes of one ROS test: own domain, localhost only.
-    Also applied to this process, so in-process rclpy joins the same domain."""
+    Also applied to this process, so in-process rclpy joins the same domain.
+    The graph daemon a read-only verb started on the domain ends with the test."""
     domain = next_domain_id()
     values = {
         "ROS_DOMAIN_ID": str(domain),
@@ -50,7 +52,11 @@ def ros_env(home: Path, monkeypatch: pytest.MonkeyPatch) -> dict[str, str]:
         monkeypatch.setenv(PROFILE_VARS[0], str(fastdds_profile()))
     for key in ("ROS_PACKAGE_PATH", "CATKINPY_WORKSPACES"):
         monkeypatch.delenv(key, raising=False)
-    return node_environment(dict(os.environ))
+    try:
+        yield node_environment(dict(os.environ))
+    finally:
+        stop_domain_daemons(domain)
+        release_domain(domain)
 
 
 @pytest.fixture

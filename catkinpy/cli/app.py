@@ -64,6 +64,7 @@ COMMAND_MODULES: list[str] = [
     "param_cmds",
     "graph_cmd",
     "node_kill_cmd",
+    "daemon_cmds",
     "find_cmds",
     "tutorial_cmds",
 ]

@@ -33,6 +33,10 @@ def graph_command(
     builtin: bool = typer.Option(
         False, "--builtin", help="Lay out with catkinpy even if Graphviz `dot` is installed."
     ),
+    no_daemon: bool = typer.Option(
+        False, "--no-daemon", help="Join the graph from this command instead of asking the "
+        "graph daemon."
+    ),
 ) -> None:
     """Show the running nodes and the topics between them, like rqt_graph.
 
@@ -47,11 +51,11 @@ def graph_command(
             f"cannot tell the format of {output}",
             hint="name the file .svg, .png, .dot or .html",
         )
-    from catkinpy.cli.inspect_cmds import open_graph
+    from catkinpy.cli.inspect_cmds import open_view
     from catkinpy.graphview.model import build_model
     from catkinpy.ros.graph_query import query_endpoints
 
-    with open_graph("graph") as graph:
+    with open_view("graph", no_daemon) as graph:
         found = query_endpoints(graph)
     model = build_model(
         found,

@@ -16,6 +16,9 @@ import typer
 
 if TYPE_CHECKING:
     from catkinpy.ros.graph import Graph
+    from catkinpy.ros.graph_view import GraphView
+
+NO_DAEMON_HELP = "Join the graph from this command instead of asking the graph daemon."
 
 
 def group(name: str, help_text: str) -> typer.Typer:
@@ -33,6 +36,12 @@ def open_graph(verb: str) -> Graph:
     from catkinpy.ros.graph import Graph
 
     return Graph(verb)
+
+
+def open_view(verb: str, no_daemon: bool = False) -> GraphView:
+    from catkinpy.ros.graph_view import open_view as open_graph_view
+
+    return open_graph_view(verb, no_daemon)
 
 
 def exit_now() -> None:

@@ -4,20 +4,19 @@ from __future__ import annotations
 
 import typer
 
-from catkinpy.cli.inspect_cmds import exit_now, group, open_graph
+from catkinpy.cli.inspect_cmds import NO_DAEMON_HELP, exit_now, group, open_graph, open_view
 
 app = group("node", "Inspect running nodes, like rosnode.\n\nExample: catkinpy node list")
 
 
 @app.command("list")
-def node_list() -> None:
+def node_list(no_daemon: bool = typer.Option(False, "--no-daemon", help=NO_DAEMON_HELP)) -> None:
     """List the running nodes.
 
     Example: catkinpy node list
     """
-    with open_graph("node_list") as graph:
-        # Names only: once every local participant told its names, little to wait for.
-        nodes = graph.settle(quiet=0.05).nodes
+    with open_view("node_list", no_daemon) as graph:
+        nodes = graph.settle().nodes
     for name in nodes:
         print(name)
     exit_now()
@@ -45,12 +44,15 @@ def info_text(name: str, pubs: dict[str, list[str]], subs: dict[str, list[str]],
 
 
 @app.command("info")
-def node_info(node: str = typer.Argument(..., metavar="NODE", help="Node name.")) -> None:
+def node_info(
+    node: str = typer.Argument(..., metavar="NODE", help="Node name."),
+    no_daemon: bool = typer.Option(False, "--no-daemon", help=NO_DAEMON_HELP),
+) -> None:
     """Print the topics a node publishes and subscribes to and its services.
 
     Example: catkinpy node info /astra_camera
     """
-    with open_graph("node_info") as graph:
+    with open_view("node_info", no_daemon) as graph:
         fqn = graph.find_node(node)
         found = graph.node_interfaces(fqn)
     print("-" * 80)

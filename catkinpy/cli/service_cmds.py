@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import typer
 
-from catkinpy.cli.inspect_cmds import exit_now, group, open_graph
+from catkinpy.cli.inspect_cmds import NO_DAEMON_HELP, exit_now, group, open_graph, open_view
 
 app = group("service", "Inspect and call services, like rosservice.\n\n"
             "Example: catkinpy service call /tutorial_pkg_node/saved_images")
@@ -13,35 +13,42 @@ app = group("service", "Inspect and call services, like rosservice.\n\n"
 @app.command("list")
 def service_list(
     nodes: bool = typer.Option(False, "-n", "--nodes", help="Also print the nodes serving them."),
+    no_daemon: bool = typer.Option(False, "--no-daemon", help=NO_DAEMON_HELP),
 ) -> None:
     """List the services of the running nodes.
 
     Example: catkinpy service list
     """
-    with open_graph("service_list") as graph:
+    with open_view("service_list", no_daemon) as graph:
         snapshot = graph.settle()
-        serving = {s: graph.service_nodes(s, snapshot) for s in snapshot.services} if nodes else {}
+        serving = {s: graph.service_nodes(s) for s in snapshot.services} if nodes else {}
     for service in sorted(snapshot.services):
         print(f"{service} {','.join(serving[service])}" if nodes else service)
     exit_now()
 
 
 @app.command("type")
-def service_type(service: str = typer.Argument(..., metavar="SERVICE")) -> None:
+def service_type(
+    service: str = typer.Argument(..., metavar="SERVICE"),
+    no_daemon: bool = typer.Option(False, "--no-daemon", help=NO_DAEMON_HELP),
+) -> None:
     """Print the type of a service.
 
     Example: catkinpy service type /tutorial_pkg_node/saved_images
     """
     from catkinpy.ros.interfaces import ros1_name
 
-    with open_graph("service_type") as graph:
+    with open_view("service_type", no_daemon) as graph:
         _, ros2_type = graph.find_service(service)
     print(ros1_name(ros2_type))
     exit_now()
 
 
 @app.command("info")
-def service_info(service: str = typer.Argument(..., metavar="SERVICE")) -> None:
+def service_info(
+    service: str = typer.Argument(..., metavar="SERVICE"),
+    no_daemon: bool = typer.Option(False, "--no-daemon", help=NO_DAEMON_HELP),
+) -> None:
     """Print the node serving a service, its type and its request fields.
 
     Example: catkinpy service info /tutorial_pkg_node/saved_images
@@ -49,9 +56,9 @@ def service_info(service: str = typer.Argument(..., metavar="SERVICE")) -> None:
     from catkinpy.ros.convert import fields_of
     from catkinpy.ros.interfaces import ros1_name, service_class
 
-    with open_graph("service_info") as graph:
+    with open_view("service_info", no_daemon) as graph:
         name, ros2_type = graph.find_service(service)
-        serving = graph.service_nodes(name, graph.snapshot())
+        serving = graph.service_nodes(name)
     request = service_class(ros2_type).Request
     print(f"Node: {', '.join(serving) or 'unknown'}")
     print(f"Type: {ros1_name(ros2_type)}")

@@ -4,7 +4,16 @@ from __future__ import annotations
 
 import typer
 
-from catkinpy.cli.inspect_cmds import bound, exit_now, group, open_graph, stream, warn
+from catkinpy.cli.inspect_cmds import (
+    NO_DAEMON_HELP,
+    bound,
+    exit_now,
+    group,
+    open_graph,
+    open_view,
+    stream,
+    warn,
+)
 
 app = group("topic", "Inspect and use topics, like rostopic.\n\nExample: catkinpy topic list -v")
 
@@ -14,6 +23,7 @@ TIMEOUT_HELP = "Seconds to wait for a publisher and the first message (0: foreve
 @app.command("list")
 def topic_list(
     verbose: bool = typer.Option(False, "-v", "--verbose", help="Types and endpoint counts."),
+    no_daemon: bool = typer.Option(False, "--no-daemon", help=NO_DAEMON_HELP),
 ) -> None:
     """List the topics of the running nodes.
 
@@ -21,7 +31,7 @@ def topic_list(
     """
     from catkinpy.ros.interfaces import ros1_name
 
-    with open_graph("topic_list") as graph:
+    with open_view("topic_list", no_daemon) as graph:
         snapshot = graph.settle()
         endpoints = {t: graph.topic_endpoints(t) for t in snapshot.topics} if verbose else {}
     if not verbose:
@@ -47,28 +57,34 @@ def topic_list(
 
 
 @app.command("type")
-def topic_type(topic: str = typer.Argument(..., metavar="TOPIC")) -> None:
+def topic_type(
+    topic: str = typer.Argument(..., metavar="TOPIC"),
+    no_daemon: bool = typer.Option(False, "--no-daemon", help=NO_DAEMON_HELP),
+) -> None:
     """Print the message type of a topic.
 
     Example: catkinpy topic type /camera/rgb/image_raw
     """
     from catkinpy.ros.interfaces import ros1_name
 
-    with open_graph("topic_type") as graph:
+    with open_view("topic_type", no_daemon) as graph:
         _, ros2_type = graph.find_topic(topic)
     print(ros1_name(ros2_type))
     exit_now()
 
 
 @app.command("info")
-def topic_info(topic: str = typer.Argument(..., metavar="TOPIC")) -> None:
+def topic_info(
+    topic: str = typer.Argument(..., metavar="TOPIC"),
+    no_daemon: bool = typer.Option(False, "--no-daemon", help=NO_DAEMON_HELP),
+) -> None:
     """Print a topic's type, publishers and subscribers.
 
     Example: catkinpy topic info /camera/rgb/image_raw
     """
     from catkinpy.ros.interfaces import ros1_name
 
-    with open_graph("topic_info") as graph:
+    with open_view("topic_info", no_daemon) as graph:
         name, ros2_type = graph.find_topic(topic)
         pubs, subs = graph.topic_endpoints(name)
     text = f"Type: {ros1_name(ros2_type)}\n\n"
@@ -88,9 +104,14 @@ def topic_echo(
     noarr: bool = typer.Option(False, "--noarr", help="Show arrays as their type and length."),
     timeout: float = typer.Option(10.0, "--timeout", help=TIMEOUT_HELP),
 ) -> None:
-    """Print the messages of a topic as YAML documents.
+    """Print the messages of a topic as YAML documents, or one field of them.
+
+    A name below a topic selects a field of its messages, as with rostopic:
+    /topic/header/stamp, /topic/data[0], /topic/data[0:3].
 
     Example: catkinpy topic echo -n 1 /tutorial_pkg_node/brightness
+
+    Example: catkinpy topic echo /camera/rgb/image_raw/height
     """
     from catkinpy.ros.echo import echo
 

@@ -206,28 +206,30 @@ class Graph:
         quiet: float = SETTLE_QUIET,
         minimum: float = SETTLE_MIN,
         deadline: float = SETTLE_DEADLINE,
+        asked: float | None = None,
     ) -> Snapshot:
         """The graph once it stopped changing for `quiet` seconds (and at least
-        `minimum` seconds after joining), or as it is at `deadline`."""
+        `minimum` seconds after joining), or as it is `deadline` seconds after
+        `asked` (a monotonic time; default: when this process joined)."""
         if minimum == SETTLE_MIN and localhost_only() and self.domain_id is not None:
             # The port count covers the whole graph: no need to wait for late announcements.
             minimum = 0.0
+        end = (self.started if asked is None else asked) + deadline
         current = self.snapshot()
         changed = time.monotonic()
         while True:
             # Completeness first, then the snapshot it vouches for: the other
             # order can answer with a view older than the counts.
-            complete = self._names_complete()
+            complete = self.names_complete()
             latest = self.snapshot()
             now = time.monotonic()
             if latest.key() != current.key():
                 current, changed = latest, now
-            age = now - self.started
-            if age >= deadline or (age >= minimum and now - changed >= quiet and complete):
+            if now >= end or (self.age() >= minimum and now - changed >= quiet and complete):
                 return current
             self.spin(POLL)
 
-    def _names_complete(self) -> bool:
+    def names_complete(self) -> bool:
         """Whether discovery found every participant running on this host and
         each of them has told us its node names (one node per participant at
         least; ours has our node)."""
@@ -273,12 +275,6 @@ class Graph:
             names(self.node.get_subscriptions_info_by_topic(topic)),
         )
 
-    def service_nodes(self, service: str, snapshot: Snapshot) -> list[str]:
-        """The nodes that serve `service` (ROS 2 gives no service->node query)."""
-        return [
-            n for n in snapshot.nodes if service in self.node_interfaces(n).services
-        ]
-
     # ------------------------------------------------------------ lookups
 
     def _wait_for_name(self, present: Callable[[Snapshot], bool], timeout: float) -> bool:
@@ -287,7 +283,7 @@ class Graph:
         until `timeout` seconds after joining."""
         if present(self.settle()):
             return True
-        if localhost_only() and self._names_complete():
+        if localhost_only() and self.names_complete():
             return False
         left = timeout - self.age()
         return self.wait_until(lambda: present(self.snapshot()), max(0.0, left))

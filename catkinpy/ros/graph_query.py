@@ -5,10 +5,10 @@ services, asked after discovery has settled."""
 from __future__ import annotations
 
 from catkinpy.graphview.model import Endpoints
-from catkinpy.ros.graph import Graph
+from catkinpy.ros.graph_view import GraphView
 
 
-def query_endpoints(graph: Graph) -> Endpoints:
+def query_endpoints(graph: GraphView) -> Endpoints:
     """What each visible node (hidden ones and this CLI's own excluded)
     publishes, subscribes and serves, with ROS 1 type names."""
     from catkinpy.ros.param_server import NODE_FQN

@@ -1,0 +1,84 @@
+"""`daemon start / stop / status` (ros2 daemon): the graph daemon the
+read-only verbs ask (node list, topic list, ...; see ros/daemon_client.py)."""
+
+from __future__ import annotations
+
+import os
+
+import typer
+
+from catkinpy.cli.inspect_cmds import group
+
+app = group(
+    "daemon",
+    "The graph daemon, like `ros2 daemon`: it stays in the graph so `node list`, `topic list`"
+    " and friends answer at once. The first of them starts it; it ends after an hour without"
+    " a question.\n\nExample: catkinpy daemon status",
+)
+
+
+@app.command("start")
+def daemon_start() -> None:
+    """Start the graph daemon for this ROS_DOMAIN_ID (if none runs).
+
+    Example: catkinpy daemon start
+    """
+    from catkinpy.errors import RosError
+    from catkinpy.ros import daemon_client
+
+    address = daemon_client.daemon_address()
+    if daemon_client.daemon_status(address) is not None:
+        print("The daemon is already running")
+        return
+    try:
+        daemon_client.start_daemon(address)
+    except daemon_client.DaemonGone as error:
+        raise RosError(str(error), hint="the log may say why: "
+                       f"{daemon_client.log_path(os.environ)}") from error
+    if daemon_client.daemon_status(address) is None:
+        raise RosError("the graph daemon did not stay up",
+                       hint=f"the log may say why: {daemon_client.log_path(os.environ)}")
+    print("The daemon has been started")
+
+
+@app.command("stop")
+def daemon_stop(
+    all_domains: bool = typer.Option(False, "--all", help="Stop your daemons of every domain."),
+) -> None:
+    """Stop the graph daemon of this ROS_DOMAIN_ID.
+
+    Example: catkinpy daemon stop
+    """
+    from catkinpy.ros import daemon_client
+
+    addresses = (daemon_client.running_addresses() if all_domains
+                 else [daemon_client.daemon_address()])
+    stopped = [a for a in addresses if daemon_client.stop_daemon(a) is not None]
+    if all_domains:
+        print(f"Stopped {len(stopped)} daemon{'s' if len(stopped) != 1 else ''}")
+    else:
+        print("The daemon has been stopped" if stopped else "The daemon is not running")
+
+
+@app.command("status")
+def daemon_status() -> None:
+    """Say whether the graph daemon of this ROS_DOMAIN_ID runs (pid, since, requests).
+
+    Example: catkinpy daemon status
+    """
+    import time
+
+    from catkinpy.ros import daemon_client
+
+    status = daemon_client.daemon_status(daemon_client.daemon_address())
+    if status is None:
+        print("The daemon is not running")
+        return
+    since = time.strftime("%Y-%m-%d %H:%M:%S", time.localtime(float(status.get("since", 0))))
+    print("The daemon is running")
+    print(f"  pid: {status.get('pid')}\n  domain: {status.get('domain')}\n  since: {since}")
+    print(f"  graph requests answered: {status.get('requests')}")
+
+
+def register(root: typer.Typer) -> None:
+    root.add_typer(app, name="daemon")

@@ -1,0 +1,204 @@
+"""The graph daemon: one process that stays in the graph and answers the
+read-only verbs' questions over a Unix socket (see daemon_client.py).
+
+    python -m catkinpy.ros.graph_daemon --address NAME [--idle-timeout S] [--log FILE]
+
+It detaches itself (its first process exits once the socket listens, so the
+starter needs no polling), binds the abstract socket NAME (taken: another
+daemon serves this graph, so it exits 0), joins the graph as a hidden node
+(`_catkinpy_daemon_<pid>`) and serves until `stop`, SIGTERM/SIGINT/SIGHUP or
+`--idle-timeout` seconds without a request. Only processes of its own user
+are answered.
+
+Requests (one JSON line): {"op": "graph"} -> the settled graph as a
+GraphDump; {"op": "status"}; {"op": "stop"}.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import signal
+import socket
+import struct
+import sys
+import time
+from types import FrameType
+from typing import Any
+
+from catkinpy.ros.daemon_client import PROTOCOL
+
+
+class Stop(Exception):
+    """A signal or a stop request ends the daemon."""
+
+
+def _detach() -> int:
+    """Fork; the parent waits for the child's word that it listens, then
+    exits. Returns the write end of that pipe, in the child."""
+    read_end, write_end = os.pipe()
+    if os.fork() > 0:
+        os.close(write_end)
+        os.read(read_end, 1)  # b"1" listening, or EOF: the child ended (another daemon runs)
+        os._exit(0)
+    os.close(read_end)
+    os.setsid()
+    return write_end
+
+
+def _listen(address: str) -> socket.socket | None:
+    sock = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
+    try:
+        sock.bind("\0" + address)
+    except OSError:
+        sock.close()
+        return None
+    sock.listen(64)
+    return sock
+
+
+def _redirect_output(log: str | None) -> None:
+    null = os.open(os.devnull, os.O_RDWR)
+    os.dup2(null, 0)
+    target = null
+    if log:
+        try:
+            os.makedirs(os.path.dirname(log) or ".", exist_ok=True)
+            target = os.open(log, os.O_WRONLY | os.O_CREAT | os.O_APPEND, 0o644)
+        except OSError:
+            target = null
+    os.dup2(target, 1)
+    os.dup2(target, 2)
+
+
+def _peer_uid(conn: socket.socket) -> int:
+    creds = conn.getsockopt(socket.SOL_SOCKET, socket.SO_PEERCRED, struct.calcsize("3i"))
+    return int(struct.unpack("3i", creds)[1])
+
+
+class Daemon:
+    def __init__(self, sock: socket.socket, address: str, idle_timeout: float) -> None:
+        from catkinpy.ros.graph import Graph
+
+        self.sock = sock
+        self.address = address
+        self.idle_timeout = idle_timeout
+        self.graph = Graph("daemon")
+        self.since = time.time()
+        self.requests = 0
+        self.last_key: tuple[object, ...] | None = None
+
+    def serve(self) -> None:
+        last = time.monotonic()
+        while True:
+            left = self.idle_timeout - (time.monotonic() - last)
+            if left <= 0:
+                return
+            self.sock.settimeout(left)
+            try:
+                conn, _ = self.sock.accept()
+            except TimeoutError:
+                return
+            last = time.monotonic()
+            with conn:
+                if self._handle(conn):
+                    return
+
+    def _handle(self, conn: socket.socket) -> bool:
+        """Answer one request; True when it asked the daemon to stop."""
+        conn.settimeout(5.0)
+        try:
+            if _peer_uid(conn) != os.getuid():
+                return False
+            data = b""
+            while not data.endswith(b"\n") and len(data) < 1 << 16:
+                chunk = conn.recv(4096)
+                if not chunk:
+                    break
+                data += chunk
+            message = json.loads(data)
+            op = message.get("op") if isinstance(message, dict) else None
+            reply = self._answer(op)
+            conn.sendall(json.dumps(reply).encode() + b"\n")
+        except (OSError, ValueError):
+            return False  # the client went away or sent garbage: its problem
+        return op == "stop"
+
+    def _answer(self, op: object) -> dict[str, Any]:
+        if op == "graph":
+            self.requests += 1
+            return {"ok": True, "graph": self._graph()}
+        if op in ("status", "stop"):
+            return {
+                "ok": True, "pid": os.getpid(), "address": self.address,
+                "domain": self.graph.domain_id, "node": self.graph.own_name,
+                "since": self.since, "requests": self.requests, "protocol": PROTOCOL,
+                "idle_timeout": self.idle_timeout,
+            }
+        return {"ok": False, "error": f"unknown request {op!r}"}
+
+    def _graph(self) -> dict[str, Any]:
+        from catkinpy.ros.graph_dump import dump_graph
+
+        asked = time.monotonic()
+        snapshot = self.graph.snapshot()
+        # Unchanged since the last answer and every local participant known:
+        # nothing to wait for. Otherwise wait for it to settle, as a CLI would.
+        if not (self.graph.names_complete() and snapshot.key() == self.last_key):
+            snapshot = self.graph.settle(asked=asked)
+        self.last_key = snapshot.key()
+        return dump_graph(self.graph, snapshot).to_json()
+
+    def close(self) -> None:
+        self.sock.close()
+        self.graph.close()
+
+
+def _on_signal(signum: int, frame: FrameType | None) -> None:
+    raise Stop(signal.Signals(signum).name)
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="catkinpy-graph-daemon")
+    parser.add_argument("--address", required=True)
+    parser.add_argument("--idle-timeout", type=float, default=3600.0)
+    parser.add_argument("--log", default=None)
+    parser.add_argument("--foreground", action="store_true", help="do not detach")
+    args = parser.parse_args(argv)
+    ready = None if args.foreground else _detach()
+    sock = _listen(args.address)
+    if sock is None:
+        return 0  # another daemon serves this graph
+    for signum in (signal.SIGTERM, signal.SIGINT, signal.SIGHUP):
+        signal.signal(signum, _on_signal)
+    if ready is not None:
+        os.write(ready, b"1")
+        os.close(ready)
+        _redirect_output(args.log)
+    daemon = None
+    try:
+        daemon = Daemon(sock, args.address, args.idle_timeout)
+        daemon.serve()
+    except Stop:
+        pass
+    except Exception as error:  # logged for the user's bug report; clients fall back
+        print(f"catkinpy graph daemon ({args.address}): {error!r}", file=sys.stderr)
+        return 1
+    finally:
+        for signum in (signal.SIGTERM, signal.SIGINT, signal.SIGHUP):
+            signal.signal(signum, signal.SIG_IGN)  # leave the graph in one piece
+        if daemon is not None:
+            try:
+                daemon.close()
+            except Exception:
+                pass
+        sock.close()
+    return 0
+
+
+if __name__ == "__main__":
+    code = main()
+    sys.stdout.flush()
+    # Skip the interpreter's own teardown of Fast DDS (~0.3 s; the graph is closed).
+    os._exit(code)

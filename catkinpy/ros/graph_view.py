@@ -1,0 +1,158 @@
+"""The read-only verbs' view of the graph: lookups over a GraphDump, taken
+either by the graph daemon (fast: it has been in the graph all along) or by
+this process joining the graph itself (`--no-daemon`, or no daemon could be
+started). Same answers, same errors, either way.
+"""
+
+from __future__ import annotations
+
+import os
+import time
+from collections.abc import Callable
+from types import TracebackType
+
+from catkinpy.errors import RosError
+from catkinpy.ros import daemon_client
+from catkinpy.ros.graph import NodeInterfaces, Snapshot, not_found, resolve_name
+from catkinpy.ros.graph_dump import GraphDump
+from catkinpy.ros.participants import localhost_only
+
+# Between two looks at a graph that may still be growing (names asked for that
+# are not there yet, off localhost-only discovery).
+RECHECK = 0.05
+
+
+class GraphView:
+    """Answers from the latest dump `fetch` returned (fetching on first use)."""
+
+    def __init__(self, fetch: Callable[[], GraphDump], close: Callable[[], None]) -> None:
+        self._fetch = fetch
+        self._close = close
+        self._dump: GraphDump | None = None
+
+    def __enter__(self) -> GraphView:
+        return self
+
+    def __exit__(
+        self,
+        exc_type: type[BaseException] | None,
+        exc: BaseException | None,
+        tb: TracebackType | None,
+    ) -> None:
+        self._close()
+
+    def refresh(self) -> GraphDump:
+        self._dump = self._fetch()
+        return self._dump
+
+    @property
+    def dump(self) -> GraphDump:
+        return self._dump if self._dump is not None else self.refresh()
+
+    def settle(self) -> Snapshot:
+        """The settled graph (asked anew)."""
+        return self.refresh().snapshot
+
+    def snapshot(self) -> Snapshot:
+        return self.dump.snapshot
+
+    def node_interfaces(self, fqn: str) -> NodeInterfaces:
+        return self.dump.interfaces.get(fqn) or NodeInterfaces(fqn, {}, {}, {})
+
+    def topic_endpoints(self, topic: str) -> tuple[list[str], list[str]]:
+        """(publisher nodes, subscriber nodes) of a topic, sorted."""
+        return self.dump.endpoints.get(topic, ([], []))
+
+    def service_nodes(self, service: str) -> list[str]:
+        """The nodes that serve `service`."""
+        return [
+            n for n in self.dump.snapshot.nodes if service in self.node_interfaces(n).services
+        ]
+
+    def guid_prefix(self, fqn: str) -> bytes | None:
+        """The participant GUID prefix of a node's process, when known."""
+        found = self.dump.prefixes.get(fqn)
+        return bytes.fromhex(found) if found else None
+
+    # ------------------------------------------------------------ lookups
+
+    def _wait_for_name(self, present: Callable[[Snapshot], bool], timeout: float) -> bool:
+        """Whether `present` holds once the graph settled; off localhost-only
+        discovery (where remote participants cannot be counted) keep looking
+        for up to `timeout` seconds."""
+        asked = time.monotonic()
+        if present(self.settle()):
+            return True
+        if localhost_only() and self.dump.complete:
+            return False
+        while time.monotonic() - asked < timeout:
+            time.sleep(RECHECK)
+            if present(self.settle()):
+                return True
+        return False
+
+    def find_node(self, name: str, timeout: float = 3.0) -> str:
+        """The fully qualified name of a running node; RosError with close
+        matches when there is none."""
+        fqn = resolve_name(name)
+        if self._wait_for_name(lambda snap: fqn in snap.nodes, timeout):
+            return fqn
+        raise not_found("node", fqn, self.snapshot().nodes, "list the nodes: catkinpy node list")
+
+    def find_topic(self, name: str, timeout: float = 3.0) -> tuple[str, str]:
+        """(topic, ROS 2 type name) of a topic known to the graph."""
+        topic = resolve_name(name)
+        if self._wait_for_name(lambda snap: topic in snap.topics, timeout):
+            return topic, self.snapshot().topics[topic][0]
+        raise not_found(
+            "topic", topic, self.snapshot().topics, "list the topics: catkinpy topic list"
+        )
+
+    def find_service(self, name: str, timeout: float = 3.0) -> tuple[str, str]:
+        """(service, ROS 2 type name) of a service known to the graph."""
+        service = resolve_name(name)
+        if self._wait_for_name(lambda snap: service in snap.services, timeout):
+            return service, self.snapshot().services[service][0]
+        raise not_found(
+            "service", service, self.snapshot().services, "list the services: catkinpy service list"
+        )
+
+
+def direct_view(verb: str) -> GraphView:
+    """A view from this process's own look at the graph (imports rclpy)."""
+    from catkinpy.ros.graph import Graph
+    from catkinpy.ros.graph_dump import dump_graph
+
+    graph = Graph(verb)
+
+    def fetch() -> GraphDump:
+        return dump_graph(graph, graph.settle())
+
+    return GraphView(fetch, graph.close)
+
+
+def open_view(verb: str, no_daemon: bool = False) -> GraphView:
+    """The graph for a read-only verb: from the graph daemon (started when
+    none runs), or joined by this process with --no-daemon,
+    CATKINPY_NO_DAEMON=1, or when the daemon cannot be had."""
+    if no_daemon or daemon_client.daemon_disabled():
+        return direct_view(verb)
+    address = daemon_client.daemon_address()
+    try:
+        first = daemon_client.graph_reply(address)
+    except daemon_client.DaemonGone:
+        return direct_view(verb)
+    replies = [first]
+
+    def fetch() -> GraphDump:
+        try:
+            data = replies.pop() if replies else daemon_client.graph_reply(address, start=False)
+            return GraphDump.from_json(data)
+        except (daemon_client.DaemonGone, KeyError, TypeError, ValueError) as error:
+            raise RosError(
+                f"the graph daemon stopped answering ({error})",
+                hint=f"run the command again, or add --no-daemon (log: "
+                f"{daemon_client.log_path(os.environ)})",
+            ) from error
+
+    return GraphView(fetch, lambda: None)

@@ -1,0 +1,171 @@
+"""The graph daemon: started by the first read-only verb, answers the next
+ones from its own view of the graph, follows the graph as nodes come and
+go, and ends on `daemon stop`, on its idle timeout, or is replaced after
+being killed."""
+
+from __future__ import annotations
+
+import os
+import re
+import signal
+import subprocess
+import sys
+import time
+
+import pytest
+
+from catkinpy.ros.daemon_client import daemon_address, daemon_status, running_addresses
+from tests.support.daemons import domain_daemons
+from tests.support.graph import GraphProbe
+from tests.support.inspect_graph import catkinpy, start_server, start_talker, wait_in_graph
+from tests.support.procs import ProcessGroup, wait_for
+from tests.support.ros_domain import next_domain_id
+
+pytestmark = [pytest.mark.ros, pytest.mark.timeout(120)]
+
+
+def _alive(pid: int) -> bool:
+    try:
+        stat = open(f"/proc/{pid}/stat", "rb").read()
+    except OSError:
+        return False
+    return stat.rsplit(b")", 1)[-1].split()[:1] not in ([b"Z"], [b"X"])
+
+
+def _status_pid(env: dict[str, str]) -> int | None:
+    result = catkinpy(env, "daemon", "status")
+    assert result.code == 0, result.err
+    match = re.search(r"pid: (\d+)", result.out)
+    return int(match.group(1)) if match else None
+
+
+def _requests(env: dict[str, str]) -> int:
+    status = daemon_status(daemon_address(env))
+    assert status is not None
+    return int(status["requests"])
+
+
+def test_first_list_starts_the_daemon_and_later_ones_ask_it(
+    procs: ProcessGroup, graph: GraphProbe, ros_env: dict[str, str]
+) -> None:
+    start_talker(procs)
+    wait_in_graph(graph, "/talker")
+    assert catkinpy(ros_env, "daemon", "status").out == "The daemon is not running\n"
+
+    first = catkinpy(ros_env, "node", "list")
+    assert first.code == 0, first.err
+    assert "/talker" in first.out.split()
+    pid = _status_pid(ros_env)
+    assert pid is not None and _alive(pid)
+    # Hidden from listings, like ros2cli's daemon node.
+    assert not any("daemon" in line for line in first.out.splitlines())
+
+    before = _requests(ros_env)
+    for args in (["node", "list"], ["topic", "list"], ["node", "info", "/talker"]):
+        result = catkinpy(ros_env, *args)
+        assert result.code == 0, result.err
+    assert _requests(ros_env) == before + 3
+    assert _status_pid(ros_env) == pid  # still the one daemon
+
+    stopped = catkinpy(ros_env, "daemon", "stop")
+    assert stopped.out == "The daemon has been stopped\n"
+    wait_for(lambda: not _alive(pid), 5, what="the daemon process to end")
+    assert catkinpy(ros_env, "daemon", "stop").out == "The daemon is not running\n"
+
+
+def test_the_daemon_follows_nodes_that_start_and_end(
+    procs: ProcessGroup, graph: GraphProbe, ros_env: dict[str, str]
+) -> None:
+    talker = start_talker(procs)
+    wait_in_graph(graph, "/talker")
+    assert catkinpy(ros_env, "node", "list").out.split().count("/talker") == 1
+
+    start_server(procs)
+    wait_in_graph(graph, "/server")
+    # The daemon was in the graph before /server: its next answer has it, at once.
+    listed = catkinpy(ros_env, "node", "list").out.split()
+    assert "/server" in listed and "/talker" in listed
+    assert "/server/saved_images" in catkinpy(ros_env, "service", "list").out.split()
+
+    talker.stop()
+    graph.wait_for_condition(lambda: "/talker" not in graph.node_names(), 15, "/talker to leave")
+    listed = catkinpy(ros_env, "node", "list").out.split()
+    assert "/talker" not in listed and "/server" in listed
+
+
+def test_no_daemon_joins_the_graph_itself(
+    procs: ProcessGroup, graph: GraphProbe, ros_env: dict[str, str]
+) -> None:
+    start_talker(procs)
+    wait_in_graph(graph, "/talker")
+    result = catkinpy(ros_env, "node", "list", "--no-daemon")
+    assert result.code == 0, result.err
+    assert "/talker" in result.out.split()
+    env = dict(ros_env, CATKINPY_NO_DAEMON="1")
+    assert "/counter" in catkinpy(env, "topic", "list").out.split()
+    assert domain_daemons(int(ros_env["ROS_DOMAIN_ID"])) == []
+
+
+def test_a_killed_daemon_is_replaced(
+    procs: ProcessGroup, graph: GraphProbe, ros_env: dict[str, str]
+) -> None:
+    start_talker(procs)
+    wait_in_graph(graph, "/talker")
+    assert catkinpy(ros_env, "daemon", "start").out == "The daemon has been started\n"
+    assert catkinpy(ros_env, "daemon", "start").out == "The daemon is already running\n"
+    pid = _status_pid(ros_env)
+    assert pid is not None
+    os.kill(pid, signal.SIGKILL)
+    wait_for(lambda: not _alive(pid), 5, what="the killed daemon to end")
+    # The socket went with the process (abstract namespace): nothing stale to trip on.
+    result = catkinpy(ros_env, "node", "list")
+    assert result.code == 0, result.err
+    assert "/talker" in result.out.split()
+    new_pid = _status_pid(ros_env)
+    assert new_pid is not None and new_pid != pid
+
+
+def test_each_domain_has_its_own_daemon(
+    procs: ProcessGroup, graph: GraphProbe, ros_env: dict[str, str]
+) -> None:
+    start_talker(procs)
+    wait_in_graph(graph, "/talker")
+    assert "/talker" in catkinpy(ros_env, "node", "list").out.split()
+    other = dict(ros_env, ROS_DOMAIN_ID=str(next_domain_id()))
+    try:
+        result = catkinpy(other, "node", "list")
+        assert result.code == 0, result.err
+        assert result.out == ""  # nothing runs on the other domain
+        assert daemon_address(other) in running_addresses()
+        assert daemon_address(ros_env) in running_addresses()
+    finally:
+        catkinpy(other, "daemon", "stop")
+    assert daemon_address(other) not in running_addresses()
+
+
+def test_two_starts_at_once_leave_one_daemon(ros_env: dict[str, str]) -> None:
+    starters = [
+        subprocess.Popen([sys.executable, "-m", "catkinpy", "daemon", "start"], env=ros_env,
+                         stdout=subprocess.PIPE, text=True)
+        for _ in range(3)
+    ]
+    outputs = [p.communicate(timeout=30)[0] for p in starters]
+    assert all(p.returncode == 0 for p in starters)
+    assert outputs.count("The daemon has been started\n") >= 1
+    assert len(domain_daemons(int(ros_env["ROS_DOMAIN_ID"]))) == 1
+
+
+def test_the_daemon_ends_after_its_idle_timeout(ros_env: dict[str, str]) -> None:
+    address = daemon_address(ros_env)
+    started = time.monotonic()
+    done = subprocess.run(
+        [sys.executable, "-m", "catkinpy.ros.graph_daemon", "--address", address,
+         "--idle-timeout", "1.5"], env=ros_env, timeout=20,
+    )
+    assert done.returncode == 0
+    status = daemon_status(address)
+    assert status is not None and status["idle_timeout"] == 1.5
+    pid = int(status["pid"])
+    wait_for(lambda: not _alive(pid), 15, what="the idle daemon to end")
+    assert time.monotonic() - started >= 1.5
+    assert address not in running_addresses()
