@@ -3,8 +3,12 @@ camera at 30 Hz 640x480, a UInt8 talker, a Trigger server), each run as a
 user runs it (a fresh `catkinpy` process that joins the graph and settles).
 
 (a) `catkinpy node list` BENCH_INSPECT_RUNS times (30): median and max wall
-    time (target: max < 1 s) and how many answers named all 3 nodes.
-(b) `topic list`, `topic echo -n 1 /counter`, `service call`: median wall.
+    time (target: max < 1 s) and how many answers named all 3 nodes. The
+    first read-only verb starts the graph daemon, which answers the rest;
+    that first call and `node list --no-daemon` (joining the graph itself)
+    are measured too.
+(b) `topic list`, `node info`, `topic echo -n 1 /counter`, `service call`:
+    median wall.
 (c) `topic hz /camera/rgb/image_raw` for ~6 reports: the median rate
     against the camera's 30 Hz (target within 2%).
 
@@ -28,6 +32,7 @@ if str(REPO) not in sys.path:
     sys.path.insert(0, str(REPO))
 
 from benchmarks.results import Result, catkinpy_argv, user_environment  # noqa: E402
+from catkinpy.ros.daemon_client import daemon_address, stop_daemon  # noqa: E402
 from catkinpy.ros.graph import local_participants  # noqa: E402
 from catkinpy.ros.process import node_environment  # noqa: E402
 
@@ -86,10 +91,10 @@ def _median_of(args: list[str], runs: int) -> tuple[float, float]:
     return statistics.median(walls), statistics.median(CPU)
 
 
-def _wait_for_graph() -> None:
+def _wait_for_graph(args: list[str]) -> None:
     deadline = time.monotonic() + 30
     while time.monotonic() < deadline:
-        _, out = _timed(["node", "list"])
+        _, out = _timed(args)
         if out.split() == EXPECTED:
             return
     raise RuntimeError("the 3 benchmark nodes did not show up in 30 s")
@@ -120,7 +125,9 @@ def run() -> list[Result]:
     runs = int(os.environ.get("BENCH_INSPECT_RUNS", "30"))
     procs = _start_graph()
     try:
-        _wait_for_graph()
+        _wait_for_graph(["node", "list", "--no-daemon"])
+        first, _ = _timed(["node", "list"])  # starts the daemon
+        direct = _median_of(["node", "list", "--no-daemon"], 10)
         del CPU[:]
         lists = [_timed(["node", "list"]) for _ in range(runs)]
         times = [t for t, _ in lists]
@@ -128,12 +135,14 @@ def run() -> list[Result]:
         complete = sum(1 for _, out in lists if out.split() == EXPECTED)
         others = {
             "topic list": ["topic", "list"],
+            "node info /camera": ["node", "info", "/camera"],
             "topic echo -n 1 /counter": ["topic", "echo", "-n", "1", "/counter"],
             "service call saved_images": ["service", "call", "/server/saved_images"],
         }
         medians = {name: _median_of(args, 10) for name, args in others.items()}
         rates = _hz_rates()
     finally:
+        stop_daemon(daemon_address(_env()))
         for proc in procs:
             try:
                 os.killpg(proc.pid, signal.SIGINT)
@@ -150,6 +159,8 @@ def run() -> list[Result]:
     results = [
         Result("node list (median of runs)", statistics.median(times), list_cpu, note=note),
         Result("node list (max of runs)", max(times), limit=1.0, note=note),
+        Result("node list, first (starts the daemon)", first),
+        Result("node list --no-daemon", direct[0], direct[1], note="median of 10"),
     ]
     results += [
         Result(name, wall, cpu, note="median of 10") for name, (wall, cpu) in medians.items()
