@@ -7,7 +7,7 @@ from typing import Any
 
 from catkinpy.errors import RosError
 from catkinpy.ros.convert import fill_message
-from catkinpy.ros.graph import Graph
+from catkinpy.ros.graph import SETTLE_DEADLINE, Graph, resolve_name
 from catkinpy.ros.interfaces import service_class
 
 
@@ -31,12 +31,28 @@ def call(graph: Graph, service: str, srv_type: Any, request: Any, timeout: float
         graph.node.destroy_client(client)
 
 
+def _service_type(graph: Graph, name: str) -> tuple[str, str]:
+    """(service, ROS 2 type) as soon as discovery shows the service: a call
+    needs its server, not the whole graph settled (~0.5 s less). Only when it
+    does not show up does the graph settle, for the unknown-name error."""
+    service = resolve_name(name)
+
+    def known() -> list[str] | None:
+        return dict(graph.node.get_service_names_and_types()).get(service)
+
+    if graph.wait_until(known, max(0.0, SETTLE_DEADLINE - graph.age())):
+        types = known()
+        if types:
+            return service, types[0]
+    return graph.find_service(name)
+
+
 def call_service(
     graph: Graph, name: str, values: Any, *, timeout: float = 5.0
 ) -> tuple[str, Any, Any]:
     """(service, request, response) for a call of `name` with request fields
     `values`; the request is built (and checked) before calling."""
-    service, ros2_type = graph.find_service(name)
+    service, ros2_type = _service_type(graph, name)
     srv = service_class(ros2_type)
     request = fill_message(srv.Request, values)
     return service, request, call(graph, service, srv, request, timeout)
