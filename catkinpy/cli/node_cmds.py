@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import typer
 
 from catkinpy.cli.inspect_cmds import NO_DAEMON_HELP, exit_now, group, open_graph, open_view
@@ -48,16 +50,43 @@ def node_info(
     node: str = typer.Argument(..., metavar="NODE", help="Node name."),
     no_daemon: bool = typer.Option(False, "--no-daemon", help=NO_DAEMON_HELP),
 ) -> None:
-    """Print the topics a node publishes and subscribes to and its services.
+    """Print a node's publications, subscriptions, services, pid and connections.
 
     Example: catkinpy node info /astra_camera
     """
     with open_view("node_info", no_daemon) as graph:
         fqn = graph.find_node(node)
         found = graph.node_interfaces(fqn)
+        pid = graph.pid(fqn)
+        links = connections(fqn, found.publications, found.subscriptions, graph.topic_endpoints)
     print("-" * 80)
     print(info_text(fqn, found.publications, found.subscriptions, found.services))
+    print(process_text(pid, links))
     exit_now()
+
+
+def connections(
+    node: str,
+    pubs: dict[str, list[str]],
+    subs: dict[str, list[str]],
+    endpoints: Callable[[str], tuple[list[str], list[str]]],
+) -> list[tuple[str, str, str]]:
+    """(topic, other node, outbound/inbound) for every node at the other end
+    of the node's topics, as the graph shows them."""
+    links = [(t, other, "outbound") for t in pubs for other in endpoints(t)[1] if other != node]
+    links += [(t, other, "inbound") for t in subs for other in endpoints(t)[0] if other != node]
+    return links
+
+
+def process_text(pid: int | None, links: list[tuple[str, str, str]]) -> str:
+    """rosnode info's second part: the pid (when the process can be told:
+    a local node) and the connections, ROS 2 carrying them over DDS."""
+    text = (f"Pid: {pid}\n" if pid is not None else "") + "Connections:\n"
+    for topic, other, direction in links:
+        # rosnode says "to" for both directions.
+        text += (f" * topic: {topic}\n    * to: {other}\n    * direction: {direction}\n"
+                 "    * transport: DDS\n")
+    return text
 
 
 @app.command("ping")

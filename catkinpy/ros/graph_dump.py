@@ -23,12 +23,15 @@ class GraphDump:
     """Nodes (fully qualified), topics and services (ROS 2 type names), what
     each node offers (ROS 1 type names), each topic's publisher and
     subscriber nodes, each node's participant GUID prefix (hex; the pid is in
-    it) and whether discovery was complete when it was taken."""
+    it), the host id in the prefix of the participant that took it (hex;
+    nodes with another one run elsewhere) and whether discovery was complete
+    when it was taken."""
 
     snapshot: Snapshot
     interfaces: dict[str, NodeInterfaces]
     endpoints: dict[str, tuple[list[str], list[str]]]
     prefixes: dict[str, str]
+    host: str
     complete: bool
 
     def to_json(self) -> dict[str, Any]:
@@ -42,6 +45,7 @@ class GraphDump:
             },
             "endpoints": {topic: [pubs, subs] for topic, (pubs, subs) in self.endpoints.items()},
             "prefixes": self.prefixes,
+            "host": self.host,
             "complete": self.complete,
         }
 
@@ -62,7 +66,8 @@ class GraphDump:
             for topic, (pubs, subs) in data["endpoints"].items()
         }
         prefixes = {str(k): str(v) for k, v in data["prefixes"].items()}
-        return cls(snapshot, interfaces, endpoints, prefixes, bool(data["complete"]))
+        return cls(snapshot, interfaces, endpoints, prefixes, str(data["host"]),
+                   bool(data["complete"]))
 
 
 def dump_graph(graph: Graph, snapshot: Snapshot) -> GraphDump:
@@ -75,4 +80,6 @@ def dump_graph(graph: Graph, snapshot: Snapshot) -> GraphDump:
         for info in graph.node.get_publishers_info_by_topic(topic):
             fqn = info.node_namespace.rstrip("/") + "/" + info.node_name
             prefixes.setdefault(fqn, bytes(info.endpoint_gid)[:12].hex())
-    return GraphDump(snapshot, interfaces, endpoints, prefixes, graph.names_complete())
+    # Our own node publishes /parameter_events too: its prefix holds this host's id.
+    host = prefixes.get(graph.own_name, "")[4:8]
+    return GraphDump(snapshot, interfaces, endpoints, prefixes, host, graph.names_complete())

@@ -69,10 +69,16 @@ class GraphView:
             n for n in self.dump.snapshot.nodes if service in self.node_interfaces(n).services
         ]
 
-    def guid_prefix(self, fqn: str) -> bytes | None:
-        """The participant GUID prefix of a node's process, when known."""
+    def pid(self, fqn: str) -> int | None:
+        """The pid of a node's process when it runs on this machine and can
+        be told (from its participant's GUID prefix, see node_kill.py)."""
+        from catkinpy.ros.node_kill import local_pid
+
         found = self.dump.prefixes.get(fqn)
-        return bytes.fromhex(found) if found else None
+        if not found or not self.dump.host:
+            return None
+        domain = os.environ.get("ROS_DOMAIN_ID") or "0"
+        return local_pid(bytes.fromhex(found), bytes.fromhex(self.dump.host), domain)
 
     # ------------------------------------------------------------ lookups
 

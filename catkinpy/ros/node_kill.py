@@ -134,6 +134,17 @@ def candidate_pids(low_bits: int, domain: str, exclude: int) -> list[int]:
     return found
 
 
+def local_pid(prefix: bytes, host: bytes | None, domain: str) -> int | None:
+    """The pid of the local process whose participant has GUID `prefix`
+    (`host`: this machine's host id bytes, from a participant of ours), or
+    None when it runs elsewhere, is not Fast DDS, or no single process fits."""
+    bits = pid_bits(prefix)
+    if bits is None or host is None or prefix[2:4] != host:
+        return None
+    pids = candidate_pids(bits, domain, os.getpid())
+    return pids[0] if len(pids) == 1 else None
+
+
 def _pid_max() -> int:
     raw = _read(PROC / "sys" / "kernel" / "pid_max")
     try:

@@ -9,6 +9,7 @@ import pytest
 from tests.support.graph import GraphProbe
 from tests.support.inspect_graph import (
     catkinpy,
+    start_node,
     start_server,
     start_talker,
     wait_in_graph,
@@ -109,3 +110,27 @@ def test_in_process_run_returns_instead_of_exiting(
     assert err == ""
     assert run(["topic", "echo", "-n", "1", "/counter"]) == 0
     assert capsys.readouterr().out.startswith("data: ")
+
+
+def test_node_info_prints_pid_and_connections(
+    procs: ProcessGroup, graph: GraphProbe, ros_env: dict[str, str]
+) -> None:
+    talker = start_talker(procs)
+    # A second talker named /listener that hears the first one's /counter.
+    start_node(procs, "publisher.py", "-r", "__node:=listener", "-r", "listen:=/counter",
+               "-r", "counter:=/other")
+    wait_in_graph(graph, "/talker", "/listener")
+    graph.wait_for_condition(
+        lambda: graph.node.get_subscriptions_info_by_topic("/counter"), 10, "/listener on /counter"
+    )
+    result = catkinpy(ros_env, "node", "info", "/talker")
+    assert result.code == 0, result.err
+    _, _, process = result.out.partition("\nPid: ")
+    assert process.startswith(f"{talker.pid}\nConnections:\n")
+    assert (" * topic: /counter\n    * to: /listener\n    * direction: outbound\n"
+            "    * transport: DDS\n") in process
+
+    listener = catkinpy(ros_env, "node", "info", "/listener", "--no-daemon")
+    assert listener.code == 0, listener.err
+    assert " * topic: /counter\n    * to: /talker\n    * direction: inbound\n" in listener.out
+    assert "\nPid: " in listener.out
