@@ -27,7 +27,7 @@ COMMANDS: dict[str, tuple[str, ...]] = {
     "find": (),
     "list": (),
     "node": ("info", "kill", "list", "ping"),
-    "topic": ("bw", "echo", "hz", "info", "list", "pub", "type"),
+    "topic": ("bw", "echo", "find", "hz", "info", "list", "pub", "type"),
     "service": ("call", "info", "list", "type"),
     "msg": ("list", "show"),
     "srv": ("list", "show"),
@@ -100,6 +100,8 @@ def _next_words(
             return _steps()
         if command in ("msg", "srv") and sub == "show" and not rest:
             return _interfaces(command)
+        if (command, sub) == ("topic", "find") and not rest:
+            return _interfaces("msg")
         kind = _LIVE.get((command, sub))
         if kind and not rest and live is not None:
             return live(kind)

@@ -73,6 +73,32 @@ def topic_type(
     exit_now()
 
 
+@app.command("find")
+def topic_find(
+    msg_type: str = typer.Argument(..., metavar="TYPE", help="e.g. sensor_msgs/Image"),
+    no_daemon: bool = typer.Option(False, "--no-daemon", help=NO_DAEMON_HELP),
+) -> None:
+    """Print the topics that carry messages of TYPE.
+
+    Example: catkinpy topic find sensor_msgs/Image
+    """
+    from catkinpy.ros.interfaces import installed_interfaces, ros1_name, split_type_name
+
+    package, name = split_type_name(msg_type, "msg")
+    wanted = f"{package}/{name}"
+    with open_view("topic_find", no_daemon) as graph:
+        topics = graph.settle().topics
+    found = sorted(t for t, types in topics.items() if wanted in (ros1_name(x) for x in types))
+    if not found and wanted not in installed_interfaces()["msg"]:
+        from catkinpy.ros.graph import not_found
+
+        raise not_found("message type", wanted, installed_interfaces()["msg"],
+                        "list the types: catkinpy msg list")
+    for topic in found:
+        print(topic)
+    exit_now()
+
+
 @app.command("info")
 def topic_info(
     topic: str = typer.Argument(..., metavar="TOPIC"),

@@ -42,6 +42,20 @@ def test_topic_list_and_verbose(talker: None, ros_env: dict[str, str]) -> None:
     assert verbose.out.endswith("\n\n")
 
 
+def test_topic_find_by_type_in_both_spellings(talker: None, ros_env: dict[str, str]) -> None:
+    assert catkinpy(ros_env, "topic", "find", "std_msgs/UInt8").out == "/counter\n/listen\n"
+    assert catkinpy(ros_env, "topic", "find", "sensor_msgs/msg/Image").out == "/image_raw\n"
+    # An installed type no topic carries: nothing, like rostopic find.
+    none = catkinpy(ros_env, "topic", "find", "std_msgs/Bool")
+    assert (none.code, none.out, none.err) == (0, "", "")
+    typo = catkinpy(ros_env, "topic", "find", "std_msgs/Uint8")
+    assert typo.code == 1 and typo.out == ""
+    assert typo.err.splitlines()[0] == (
+        "catkinpy topic find: error: unknown message type [std_msgs/Uint8]"
+    )
+    assert typo.err.splitlines()[1].startswith("hint: did you mean std_msgs/UInt8")
+
+
 def test_topic_type_and_info(talker: None, ros_env: dict[str, str]) -> None:
     assert catkinpy(ros_env, "topic", "type", "/image_raw").out == "sensor_msgs/Image\n"
     info = catkinpy(ros_env, "topic", "info", "counter")
