@@ -12,8 +12,9 @@ from catkinpy.cli.inspect_cmds import group
 app = group(
     "daemon",
     "The graph daemon, like `ros2 daemon`: it stays in the graph so `node list`, `topic list`"
-    " and friends answer at once. The first of them starts it; it ends after an hour without"
-    " a question.\n\nExample: catkinpy daemon status",
+    " and friends answer at once. The first of them (and run, launch) starts it; it ends after"
+    " an hour without a question, or a minute after the last node left.\n\n"
+    "Example: catkinpy daemon status",
 )
 
 

@@ -27,6 +27,9 @@ def run_node(package_name: str, executable: str, args: list[str]) -> None:
 
     package = find_package(package_name)
     target = find_node(package, executable)
+    from catkinpy.ros.daemon_client import start_in_background
+
+    start_in_background()  # so the `rosnode list` typed next answers at once
     exec_node(str(target.path), args, python=target.python, who="catkinpy run")
 
 

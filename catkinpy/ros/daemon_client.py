@@ -27,8 +27,10 @@ from typing import Any
 
 PROTOCOL = 1
 PREFIX = "catkinpy-graph-"
-# Stays this long after its last request (ros2cli's daemon: 2 h).
+# Stays this long after its last request (ros2cli's daemon: 2 h)...
 IDLE_TIMEOUT = 3600.0
+# ... or after the last other participant left the graph.
+ALONE_TIMEOUT = 60.0
 NO_DAEMON_VAR = "CATKINPY_NO_DAEMON"
 DISCOVERY_VARS = (
     "ROS_AUTOMATIC_DISCOVERY_RANGE",
@@ -125,6 +127,37 @@ def start_daemon(address: str, idle_timeout: float = IDLE_TIMEOUT) -> None:
     if done.returncode != 0:
         detail = done.stderr.decode(errors="replace").strip().splitlines()[-1:] or ["no output"]
         raise DaemonGone(f"the graph daemon did not start: {detail[0]}")
+
+
+def start_in_background() -> None:
+    """Have the daemon of this graph start without waiting for it, so that
+    the `node list` a user types after `run` or `launch` finds it settled.
+    A double fork: the starter is nobody's child (no zombie, even under a
+    process that execs a node next) and holds none of our files."""
+    if daemon_disabled():
+        return
+    address = daemon_address()
+    try:
+        request(address, {"op": "status"}, timeout=0.5)
+        return  # one runs
+    except DaemonGone:
+        pass
+    sys.stdout.flush()
+    sys.stderr.flush()
+    child = os.fork()
+    if child == 0:  # pragma: no cover - runs in the forked processes
+        try:
+            if os.fork() == 0:
+                null = os.open(os.devnull, os.O_RDWR)
+                for fd in (0, 1, 2):
+                    os.dup2(null, fd)
+                try:
+                    start_daemon(address)
+                except DaemonGone:
+                    pass  # the command the user types next starts it, or joins itself
+        finally:
+            os._exit(0)
+    os.waitpid(child, 0)
 
 
 def graph_reply(address: str, start: bool = True) -> dict[str, Any]:

@@ -6,9 +6,11 @@ read-only verbs' questions over a Unix socket (see daemon_client.py).
 It detaches itself (its first process exits once the socket listens, so the
 starter needs no polling), binds the abstract socket NAME (taken: another
 daemon serves this graph, so it exits 0), joins the graph as a hidden node
-(`_catkinpy_daemon_<pid>`) and serves until `stop`, SIGTERM/SIGINT/SIGHUP or
-`--idle-timeout` seconds without a request. Only processes of its own user
-are answered.
+(`_catkinpy_daemon_<pid>`) and serves until `stop`, SIGTERM/SIGINT/SIGHUP,
+`--idle-timeout` seconds without a request, or `--alone-timeout` seconds
+with no other participant in the graph (the nodes ended: nobody is left to
+ask about, and a daemon that `run` started for a short-lived node does not
+linger for an hour). Only processes of its own user are answered.
 
 Requests (one JSON line): {"op": "graph"} -> the settled graph as a
 GraphDump; {"op": "status"}; {"op": "stop"}.
@@ -27,7 +29,11 @@ import time
 from types import FrameType
 from typing import Any
 
-from catkinpy.ros.daemon_client import PROTOCOL
+from catkinpy.ros.daemon_client import ALONE_TIMEOUT, IDLE_TIMEOUT, PROTOCOL
+from catkinpy.ros.graph import DISCOVERY_TOPIC
+
+# How often an idle daemon looks whether it is alone in the graph.
+ALONE_CHECK = 5.0
 
 
 class Stop(Exception):
@@ -78,12 +84,15 @@ def _peer_uid(conn: socket.socket) -> int:
 
 
 class Daemon:
-    def __init__(self, sock: socket.socket, address: str, idle_timeout: float) -> None:
+    def __init__(
+        self, sock: socket.socket, address: str, idle_timeout: float, alone_timeout: float
+    ) -> None:
         from catkinpy.ros.graph import Graph
 
         self.sock = sock
         self.address = address
         self.idle_timeout = idle_timeout
+        self.alone_timeout = alone_timeout
         self.graph = Graph("daemon")
         self.since = time.time()
         self.requests = 0
@@ -91,19 +100,31 @@ class Daemon:
 
     def serve(self) -> None:
         last = time.monotonic()
+        alone_since: float | None = None
         while True:
-            left = self.idle_timeout - (time.monotonic() - last)
+            now = time.monotonic()
+            left = self.idle_timeout - (now - last)
+            if self._alone():
+                alone_since = now if alone_since is None else alone_since
+                left = min(left, self.alone_timeout - (now - alone_since))
+            else:
+                alone_since = None
             if left <= 0:
                 return
-            self.sock.settimeout(left)
+            self.sock.settimeout(min(left, ALONE_CHECK))
             try:
                 conn, _ = self.sock.accept()
             except TimeoutError:
-                return
+                continue
             last = time.monotonic()
             with conn:
                 if self._handle(conn):
                     return
+
+    def _alone(self) -> bool:
+        """Whether no other participant is in the graph (no node, no command)."""
+        writers = self.graph.node.get_publishers_info_by_topic(DISCOVERY_TOPIC, no_mangle=True)
+        return len(writers) <= 1
 
     def _handle(self, conn: socket.socket) -> bool:
         """Answer one request; True when it asked the daemon to stop."""
@@ -134,7 +155,7 @@ class Daemon:
                 "ok": True, "pid": os.getpid(), "address": self.address,
                 "domain": self.graph.domain_id, "node": self.graph.own_name,
                 "since": self.since, "requests": self.requests, "protocol": PROTOCOL,
-                "idle_timeout": self.idle_timeout,
+                "idle_timeout": self.idle_timeout, "alone_timeout": self.alone_timeout,
             }
         return {"ok": False, "error": f"unknown request {op!r}"}
 
@@ -162,7 +183,8 @@ def _on_signal(signum: int, frame: FrameType | None) -> None:
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="catkinpy-graph-daemon")
     parser.add_argument("--address", required=True)
-    parser.add_argument("--idle-timeout", type=float, default=3600.0)
+    parser.add_argument("--idle-timeout", type=float, default=IDLE_TIMEOUT)
+    parser.add_argument("--alone-timeout", type=float, default=ALONE_TIMEOUT)
     parser.add_argument("--log", default=None)
     parser.add_argument("--foreground", action="store_true", help="do not detach")
     args = parser.parse_args(argv)
@@ -178,7 +200,7 @@ def main(argv: list[str] | None = None) -> int:
         _redirect_output(args.log)
     daemon = None
     try:
-        daemon = Daemon(sock, args.address, args.idle_timeout)
+        daemon = Daemon(sock, args.address, args.idle_timeout, args.alone_timeout)
         daemon.serve()
     except Stop:
         pass

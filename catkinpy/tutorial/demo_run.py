@@ -212,7 +212,13 @@ def run_demo(emit: Emit, home: Path | None = None) -> DemoResult:
     with stop_signals(stop), tempfile.TemporaryDirectory(prefix="catkinpy-demo-") as folder:
         demo = Demo(Path(home or folder), emit)
         emit(f"(a fresh HOME: {demo.home}, ROS_DOMAIN_ID={demo.env['ROS_DOMAIN_ID']})")
-        demo.steps()
-        demo.launch()
+        try:
+            demo.steps()
+            demo.launch()
+        finally:
+            # `run` and `launch` started the graph daemon of the demo's private domain.
+            from catkinpy.ros.daemon_client import daemon_address, stop_daemon
+
+            stop_daemon(daemon_address(demo.env))
     demo.result.seconds = time.monotonic() - started
     return demo.result

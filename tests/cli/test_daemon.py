@@ -169,3 +169,29 @@ def test_the_daemon_ends_after_its_idle_timeout(ros_env: dict[str, str]) -> None
     wait_for(lambda: not _alive(pid), 15, what="the idle daemon to end")
     assert time.monotonic() - started >= 1.5
     assert address not in running_addresses()
+
+
+def test_the_daemon_ends_once_it_is_alone_in_the_graph(
+    procs: ProcessGroup, ros_env: dict[str, str]
+) -> None:
+    # No in-process probe here: it would keep the daemon company.
+    talker = start_talker(procs)
+    address = daemon_address(ros_env)
+    done = subprocess.run(
+        [sys.executable, "-m", "catkinpy.ros.graph_daemon", "--address", address,
+         "--alone-timeout", "1"], env=ros_env, timeout=20,
+    )
+    assert done.returncode == 0
+    status = daemon_status(address)
+    assert status is not None
+    pid = int(status["pid"])
+    # While the talker runs the daemon stays, well past its alone timeout.
+    wait_for(lambda: "/talker" in catkinpy(ros_env, "node", "list").out.split(), 10,
+             what="the daemon to see /talker")
+    seen = time.monotonic()
+    while time.monotonic() - seen < 3.0:
+        assert "/talker" in catkinpy(ros_env, "node", "list").out.split()
+        assert _alive(pid)
+    talker.stop()
+    wait_for(lambda: not _alive(pid), 20, what="the daemon, alone, to end")
+    assert address not in running_addresses()

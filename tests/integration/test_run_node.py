@@ -13,7 +13,7 @@ from pathlib import Path
 import pytest
 
 from tests.support.graph import GraphProbe
-from tests.support.procs import ProcessGroup
+from tests.support.procs import ProcessGroup, wait_for
 
 CATKINPY = [sys.executable, "-m", "catkinpy"]
 
@@ -127,6 +127,30 @@ def test_run_node_params_and_ctrl_c(
     assert elapsed < 1.0
     assert "Traceback" not in proc.output()
     assert "XMLPARSER" not in proc.output()  # the Fast DDS profile loads cleanly
+
+
+@pytest.mark.ros
+@pytest.mark.timeout(60)
+def test_run_starts_the_graph_daemon_for_the_next_node_list(
+    workspace: Path, procs: ProcessGroup, graph: GraphProbe, ros_env: dict[str, str]
+) -> None:
+    from catkinpy.ros.daemon_client import daemon_address, daemon_status, running_addresses
+
+    address = daemon_address(ros_env)
+    assert address not in running_addresses()
+    proc = procs.start([*CATKINPY, "run", "tutorial_pkg", "example_node"], cwd=workspace)
+    wait_for(lambda: address in running_addresses(), 10, what="the daemon run started")
+    graph.wait_for_node("/example_node", timeout=20)
+    listed = subprocess.run([*CATKINPY, "node", "list"], env=ros_env, capture_output=True,
+                            text=True, timeout=30)
+    assert "/example_node" in listed.stdout.split(), listed.stderr
+    status = daemon_status(address)
+    assert status is not None and status["requests"] == 1  # answered by that daemon
+    # The daemon is nobody's child: no zombie under the node's process.
+    children = Path(f"/proc/{proc.pid}/task/{proc.pid}/children").read_text().split()
+    assert children == []
+    code, _ = _stop_with(proc.popen, signal.SIGINT)
+    assert code == 0, proc.output()
 
 
 @pytest.mark.ros
