@@ -74,6 +74,7 @@ def run(make_node: Callable[[], Node], program: str) -> NoReturn:
             sys.__unraisablehook__(unraisable)
 
     sys.unraisablehook = report_unless_stopping
+    _watch_for_stuck_shutdown()
     node: Node | None = None
     try:
         node = make_node()
@@ -92,6 +93,27 @@ def run(make_node: Callable[[], Node], program: str) -> NoReturn:
     finally:
         _shutdown()
     _exit_at_once(node)
+
+
+STUCK_SHUTDOWN = 5.0
+
+
+def _watch_for_stuck_shutdown() -> None:
+    """Once a stop signal has shut the context down, the process ends within
+    STUCK_SHUTDOWN seconds even if the ROS teardown hangs (seen once under a
+    heavy load: a camera that never returned from spin after SIGTERM)."""
+    import threading
+
+    from rclpy.utilities import ok
+
+    def watch() -> None:
+        stop = threading.Event()
+        while ok():
+            stop.wait(0.2)
+        stop.wait(STUCK_SHUTDOWN)
+        os._exit(0)
+
+    threading.Thread(target=watch, name="stuck-shutdown-watch", daemon=True).start()
 
 
 def _shutdown() -> None:

@@ -40,6 +40,8 @@ POLL = 0.02
 SETTLE_MIN = 0.6
 SETTLE_QUIET = 0.1
 SETTLE_DEADLINE = 1.5
+FRESH_AGE = 3.0
+FRESH_QUIET = 0.25
 DISCOVERY_TOPIC = "ros_discovery_info"
 
 
@@ -214,6 +216,11 @@ class Graph:
         if minimum == SETTLE_MIN and localhost_only() and self.domain_id is not None:
             # The port count covers the whole graph: no need to wait for late announcements.
             minimum = 0.0
+        if self.age() < FRESH_AGE:
+            # Just joined: the endpoints of the participants found last are
+            # still arriving, in bursts with gaps (seen: a subscription 0.1 s
+            # after the rest of its node under load).
+            quiet = max(quiet, FRESH_QUIET)
         end = (self.started if asked is None else asked) + deadline
         current = self.snapshot()
         changed = time.monotonic()

@@ -97,7 +97,9 @@ def test_tutorial_inspection_commands_verbatim(home: Path, ros_env: dict[str, st
 
     assert found["rqt_graph"].startswith("Wrote graph.svg (3 nodes, 2 topics"), shown
     svg = etree.parse(str(workspace / "graph.svg"))
-    text = " ".join(t.strip() for t in svg.xpath("//*[local-name()='text']/text()"))
+    texts = svg.xpath("//*[local-name()='text']/text()")
+    assert isinstance(texts, list)
+    text = " ".join(str(t).strip() for t in texts)
     for name in ("/camera", "/tutorial_pkg_node", "/image_saver", "/camera/rgb/image_raw",
                  "/tutorial_pkg_node/brightness"):
         assert name in text, text
