@@ -137,6 +137,7 @@ class Demo:
             if not saved:
                 self.result.fail("no image saved while the launch ran")
             self.emit("(in a second terminal)")
+            self.inspect()
             answer = self.catkinpy(
                 ["service", "call", "/tutorial_pkg_node/saved_images"], self.workspace
             )
@@ -151,6 +152,21 @@ class Demo:
         self.emit("  ".join(images) or "(none)")
         if status != 0:
             self.result.fail(f"catkinpy launch exited with status {status} after Ctrl-C")
+
+    def inspect(self) -> None:
+        """The tutorial's rosnode / rostopic / rqt_graph look at the system."""
+        nodes = self.catkinpy(["node", "list"], self.workspace).split()
+        expected = ["/camera", "/image_saver", "/tutorial_pkg_node"]
+        if nodes != expected:
+            self.result.fail(f"node list showed {nodes}, not {expected}")
+        echoed = self.catkinpy(
+            ["topic", "echo", "-n", "1", "/tutorial_pkg_node/brightness"], self.workspace
+        )
+        if not re.match(r"data: \d+\n---", echoed):
+            self.result.fail("no brightness message on /tutorial_pkg_node/brightness")
+        picture = self.catkinpy(["graph"], self.workspace)
+        if "/camera/rgb/image_raw" not in picture or "/tutorial_pkg_node" not in picture:
+            self.result.fail("the graph did not show the camera topic and the node")
 
     def _wait_saved(self, launch: subprocess.Popen[bytes]) -> bool:
         from catkinpy.launch.spawn import poll_group
