@@ -32,7 +32,8 @@ if str(REPO) not in sys.path:
     sys.path.insert(0, str(REPO))
 
 from benchmarks.results import Result, catkinpy_argv, user_environment  # noqa: E402
-from catkinpy.ros.daemon_client import daemon_address, stop_daemon  # noqa: E402
+from catkinpy.ros.daemon_address import daemon_address  # noqa: E402
+from catkinpy.ros.daemon_client import stop_daemon  # noqa: E402
 from catkinpy.ros.graph import local_participants  # noqa: E402
 from catkinpy.ros.process import node_environment  # noqa: E402
 

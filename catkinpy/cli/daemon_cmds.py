@@ -26,19 +26,23 @@ def daemon_start() -> None:
     """
     from catkinpy.errors import RosError
     from catkinpy.ros import daemon_client
+    from catkinpy.ros.daemon_address import daemon_address, log_path
 
-    address = daemon_client.daemon_address()
-    if daemon_client.daemon_status(address) is not None:
-        print("The daemon is already running")
+    address = daemon_address()
+    status = daemon_client.daemon_status(address)
+    if status is not None:
+        print("The daemon is already running" if status["answering"] else
+              f"The daemon is already running but not answering (pid {status['pid']}); "
+              "stop it with: catkinpy daemon stop")
         return
     try:
         daemon_client.start_daemon(address)
     except daemon_client.DaemonGone as error:
         raise RosError(str(error), hint="the log may say why: "
-                       f"{daemon_client.log_path(os.environ)}") from error
+                       f"{log_path(os.environ)}") from error
     if daemon_client.daemon_status(address) is None:
         raise RosError("the graph daemon did not stay up",
-                       hint=f"the log may say why: {daemon_client.log_path(os.environ)}")
+                       hint=f"the log may say why: {log_path(os.environ)}")
     print("The daemon has been started")
 
 
@@ -51,9 +55,9 @@ def daemon_stop(
     Example: catkinpy daemon stop
     """
     from catkinpy.ros import daemon_client
+    from catkinpy.ros.daemon_address import daemon_address, running_addresses
 
-    addresses = (daemon_client.running_addresses() if all_domains
-                 else [daemon_client.daemon_address()])
+    addresses = running_addresses() if all_domains else [daemon_address()]
     stopped = [a for a in addresses if daemon_client.stop_daemon(a) is not None]
     if all_domains:
         print(f"Stopped {len(stopped)} daemon{'s' if len(stopped) != 1 else ''}")
@@ -70,10 +74,15 @@ def daemon_status() -> None:
     import time
 
     from catkinpy.ros import daemon_client
+    from catkinpy.ros.daemon_address import daemon_address
 
-    status = daemon_client.daemon_status(daemon_client.daemon_address())
+    status = daemon_client.daemon_status(daemon_address())
     if status is None:
         print("The daemon is not running")
+        return
+    if not status["answering"]:
+        print(f"The daemon is running but not answering (pid {status['pid']})")
+        print("  stop it with: catkinpy daemon stop")
         return
     since = time.strftime("%Y-%m-%d %H:%M:%S", time.localtime(float(status.get("since", 0))))
     print("The daemon is running")

@@ -104,8 +104,10 @@ def node_ping(
     from catkinpy.ros.service_call import ping
 
     print(f"rosnode: node is [{resolve_name(node)}]")
+    from catkinpy.ros.graph_view import view_of
+
     with open_graph("node_ping") as graph:
-        fqn = graph.find_node(node)
+        fqn = view_of(graph).find_node(node)
         timeout = 3.0
         print(f"pinging {fqn} with a timeout of {timeout}s", flush=True)
         times: list[float] = []

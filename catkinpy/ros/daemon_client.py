@@ -3,89 +3,83 @@
 A CLI process that joins the graph pays for it every time: importing rclpy,
 creating a participant, waiting for discovery (0.5-1.5 s, seldom the same
 twice). The daemon joins once and stays, like ros2cli's `ros2 daemon`, so a
-`node list` asks it over a Unix socket and answers in ~0.1 s.
+`node list` asks it over a Unix socket (daemon_address.py) and answers in
+~0.1 s. Requests and replies are one JSON line each.
 
-One daemon per user and graph: the socket's name (Linux's abstract
-namespace, so no file is left behind, and binding it is the lock that keeps
-a second daemon out) holds the uid, the ROS_DOMAIN_ID and a digest of every
-setting that changes what discovery finds. Requests and replies are one
-JSON line each.
+Who answers is checked by the kernel (SO_PEERCRED): a socket of another
+user is never believed, and the pid that `stop` may signal is the one the
+kernel names, never one read from a reply.
 """
 
 from __future__ import annotations
 
-import hashlib
 import json
 import os
+import signal
 import socket
+import struct
 import subprocess
 import sys
 import time
-from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
-PROTOCOL = 1
-PREFIX = "catkinpy-graph-"
+from catkinpy.ros.daemon_address import daemon_address, daemon_disabled, log_path
+
 # Stays this long after its last request (ros2cli's daemon: 2 h)...
 IDLE_TIMEOUT = 3600.0
 # ... or after the last other participant left the graph.
 ALONE_TIMEOUT = 60.0
-NO_DAEMON_VAR = "CATKINPY_NO_DAEMON"
-DISCOVERY_VARS = (
-    "ROS_AUTOMATIC_DISCOVERY_RANGE",
-    "ROS_STATIC_PEERS",
-    "ROS_LOCALHOST_ONLY",
-    "RMW_IMPLEMENTATION",
-    "FASTRTPS_DEFAULT_PROFILES_FILE",
-    "FASTDDS_DEFAULT_PROFILES_FILE",
-)
-# A settle takes at most ~1.5 s; a daemon slower than this is treated as gone.
-REPLY_TIMEOUT = 10.0
+# A settle takes at most ~1.5 s (plus the daemon's start); slower is a hung daemon.
+REPLY_TIMEOUT = 4.0
 START_TIMEOUT = 10.0
+DAEMON_MODULE = "catkinpy.ros.graph_daemon"
 
 
 class DaemonGone(Exception):
-    """The daemon did not answer (none runs, or it ended mid-request)."""
+    """No daemon of ours answers at the address (none runs, or it ended)."""
 
 
-def daemon_address(env: Mapping[str, str] | None = None) -> str:
-    """The abstract socket name of the daemon for the graph `env` (default:
-    os.environ) sees."""
-    env = os.environ if env is None else env
-    settings = [PROTOCOL, str(Path(__file__).resolve().parent)]
-    settings += [env.get(var, "") for var in DISCOVERY_VARS]
-    digest = hashlib.sha256(json.dumps(settings).encode()).hexdigest()[:12]
-    domain = (env.get("ROS_DOMAIN_ID") or "0").strip()
-    return f"{PREFIX}{os.getuid()}-{domain}-{digest}"
+class DaemonHung(DaemonGone):
+    """A daemon of ours listens but did not answer in time."""
 
 
-def address_domain(address: str) -> str:
-    """The ROS_DOMAIN_ID part of a daemon address."""
-    return address[len(PREFIX):].split("-")[1]
-
-
-def daemon_disabled(env: Mapping[str, str] | None = None) -> bool:
-    env = os.environ if env is None else env
-    return env.get(NO_DAEMON_VAR, "").lower() not in ("", "0", "false", "no")
+def _connect(address: str, timeout: float) -> tuple[socket.socket, int]:
+    """A socket connected to our daemon at `address` and the daemon's pid (0
+    when it is outside our pid namespace)."""
+    sock = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
+    sock.settimeout(timeout)
+    try:
+        sock.connect("\0" + address)
+        creds = sock.getsockopt(socket.SOL_SOCKET, socket.SO_PEERCRED, struct.calcsize("3i"))
+    except OSError as error:
+        sock.close()
+        raise DaemonGone(str(error)) from error
+    pid, uid, _ = struct.unpack("3i", creds)
+    if uid != os.getuid():
+        sock.close()
+        raise DaemonGone(f"the address {address} is held by another user's process")
+    return sock, pid
 
 
 def request(
     address: str, message: dict[str, Any], timeout: float = REPLY_TIMEOUT
 ) -> dict[str, Any]:
-    """Send one request and return the reply; DaemonGone when no daemon
-    listens at `address` or it does not answer within `timeout` seconds."""
-    with socket.socket(socket.AF_UNIX, socket.SOCK_STREAM) as sock:
-        sock.settimeout(timeout)
+    """Send one request and return the reply; DaemonGone when no daemon of
+    ours listens at `address`, DaemonHung when it does not answer within
+    `timeout` seconds."""
+    sock, _ = _connect(address, timeout)
+    data = b""
+    with sock:
         try:
-            sock.connect("\0" + address)
             sock.sendall(json.dumps(message).encode() + b"\n")
-            data = b""
             while not data.endswith(b"\n"):
                 chunk = sock.recv(1 << 16)
                 if not chunk:
                     break
                 data += chunk
+        except TimeoutError as error:
+            raise DaemonHung(f"no answer within {timeout:.1f} s") from error
         except OSError as error:
             raise DaemonGone(str(error)) from error
     try:
@@ -97,15 +91,15 @@ def request(
     return reply
 
 
-def log_path(env: Mapping[str, str]) -> Path:
-    """Where the daemon writes what goes wrong: the ROS log folder
-    ($ROS_LOG_DIR, else $ROS_HOME/log, else ~/.ros/log)."""
-    if env.get("ROS_LOG_DIR"):
-        base = Path(env["ROS_LOG_DIR"])
-    else:
-        base = Path(env.get("ROS_HOME") or Path.home() / ".ros") / "log"
-    domain = (env.get("ROS_DOMAIN_ID") or "0").strip()
-    return base / f"catkinpy_graph_daemon-{domain}.log"
+def daemon_pid(address: str) -> int | None:
+    """The pid of our daemon listening at `address` (it need not answer), or
+    None when none listens (or it is outside our pid namespace)."""
+    try:
+        sock, pid = _connect(address, 1.0)
+    except DaemonGone:
+        return None
+    sock.close()
+    return pid or None
 
 
 def start_daemon(address: str, idle_timeout: float = IDLE_TIMEOUT) -> None:
@@ -115,7 +109,7 @@ def start_daemon(address: str, idle_timeout: float = IDLE_TIMEOUT) -> None:
     from catkinpy.ros.process import node_environment
 
     env = node_environment()
-    argv = [sys.executable, "-m", "catkinpy.ros.graph_daemon", "--address", address,
+    argv = [sys.executable, "-m", DAEMON_MODULE, "--address", address,
             "--idle-timeout", str(idle_timeout), "--log", str(log_path(os.environ))]
     try:
         # The daemon detaches itself and its first process exits once the socket listens.
@@ -133,15 +127,12 @@ def start_in_background() -> None:
     """Have the daemon of this graph start without waiting for it, so that
     the `node list` a user types after `run` or `launch` finds it settled.
     A double fork: the starter is nobody's child (no zombie, even under a
-    process that execs a node next) and holds none of our files."""
+    process that execs a node next) and holds none of the caller's files."""
     if daemon_disabled():
         return
     address = daemon_address()
-    try:
-        request(address, {"op": "status"}, timeout=0.5)
-        return  # one runs
-    except DaemonGone:
-        pass
+    if daemon_pid(address) is not None:
+        return  # one runs (busy or not: connecting does not wait for it)
     sys.stdout.flush()
     sys.stderr.flush()
     child = os.fork()
@@ -151,6 +142,7 @@ def start_in_background() -> None:
                 null = os.open(os.devnull, os.O_RDWR)
                 for fd in (0, 1, 2):
                     os.dup2(null, fd)
+                os.closerange(3, _max_fd())  # none of the caller's pipes and files
                 try:
                     start_daemon(address)
                 except DaemonGone:
@@ -165,6 +157,8 @@ def graph_reply(address: str, start: bool = True) -> dict[str, Any]:
     daemon first when none runs and `start` is true; DaemonGone otherwise."""
     try:
         reply = request(address, {"op": "graph"})
+    except DaemonHung:
+        raise  # a daemon holds the address: starting another would not help
     except DaemonGone:
         if not start:
             raise
@@ -177,31 +171,47 @@ def graph_reply(address: str, start: bool = True) -> dict[str, Any]:
 
 
 def daemon_status(address: str) -> dict[str, Any] | None:
-    """The running daemon's status (pid, domain, since, requests), or None."""
+    """Our daemon's status (pid, domain, since, requests, answering), or None
+    when none listens at `address`."""
+    pid = daemon_pid(address)
+    if pid is None:
+        return None
     try:
-        return request(address, {"op": "status"}, timeout=2.0)
+        status = request(address, {"op": "status"}, timeout=2.0)
+    except DaemonHung:
+        return {"pid": pid, "answering": False}
     except DaemonGone:
         return None
+    return {**status, "pid": pid, "answering": True}
+
+
+def is_daemon_process(pid: int) -> bool:
+    """Whether `pid` is a graph daemon of ours (checked before signalling it)."""
+    try:
+        cmdline = Path(f"/proc/{pid}/cmdline").read_bytes().split(b"\0")
+        owner = Path(f"/proc/{pid}").stat().st_uid
+    except OSError:
+        return False
+    return owner == os.getuid() and DAEMON_MODULE.encode() in cmdline
 
 
 def stop_daemon(address: str, timeout: float = 5.0) -> int | None:
-    """Stop the daemon at `address` and wait until its process ended (killing
-    it after `timeout` seconds); its pid, or None when none ran."""
-    status = daemon_status(address)
-    if status is None or not isinstance(status.get("pid"), int):
+    """Stop our daemon at `address` and wait until its process ended (a stop
+    request; SIGTERM, then SIGKILL when it does not answer or end); its pid,
+    or None when none listened."""
+    pid = daemon_pid(address)
+    if pid is None:
         return None
-    pid: int = status["pid"]
     try:
-        request(address, {"op": "stop"}, timeout=2.0)
+        request(address, {"op": "stop"}, timeout=1.0)
     except DaemonGone:
-        pass
+        if is_daemon_process(pid):
+            os.kill(pid, signal.SIGTERM)
     end = time.monotonic() + timeout
     while _running(pid):
         if time.monotonic() > end:
-            try:
-                os.kill(pid, 9)
-            except ProcessLookupError:
-                pass
+            if is_daemon_process(pid):
+                os.kill(pid, signal.SIGKILL)
             break
         time.sleep(0.01)
     return pid
@@ -215,13 +225,8 @@ def _running(pid: int) -> bool:
     return stat.rsplit(b")", 1)[-1].split()[:1] not in ([b"Z"], [b"X"])
 
 
-def running_addresses() -> list[str]:
-    """Addresses of this user's graph daemons on this machine (from /proc/net/unix)."""
-    mine = f"@{PREFIX}{os.getuid()}-"
+def _max_fd() -> int:
     try:
-        lines = Path("/proc/net/unix").read_text(errors="replace").splitlines()[1:]
-    except OSError:
-        return []
-    found = {line.split()[-1][1:] for line in lines if line.split()[-1:] and
-             line.split()[-1].startswith(mine)}
-    return sorted(found)
+        return int(os.sysconf("SC_OPEN_MAX"))
+    except (OSError, ValueError):
+        return 1024

@@ -43,10 +43,17 @@ SETTLE_DEADLINE = 1.5
 FRESH_AGE = 3.0
 FRESH_QUIET = 0.25
 DISCOVERY_TOPIC = "ros_discovery_info"
+# Every node publishes these, so their endpoints carry each node's participant GUID.
+GUID_TOPICS = ("/rosout", "/parameter_events")
 
 
 def _fqn(name: str, namespace: str) -> str:
     return namespace.rstrip("/") + "/" + name
+
+
+def _prefix(info: Any) -> bytes:
+    """The participant GUID prefix of an endpoint (its GID's first 12 bytes)."""
+    return bytes(info.endpoint_gid)[:12]
 
 
 def resolve_name(name: str) -> str:
@@ -132,6 +139,8 @@ class Graph:
         self.own_name = _fqn(self.node.get_name(), self.node.get_namespace())
         self.started = time.monotonic()
         self.closed = False
+        # Participants found whose process was killed (see names_complete).
+        self.ended: set[bytes] = set()
         self.domain_id: int = self.context.get_domain_id()
 
     def __enter__(self) -> Graph:
@@ -188,11 +197,14 @@ class Graph:
     # ------------------------------------------------------------ queries
 
     def snapshot(self) -> Snapshot:
+        gone: set[str] = set()
+        if self.ended:  # nodes of killed processes (see names_complete)
+            gone = {n for n, p in self.node_prefixes().items() if p in self.ended}
         nodes = tuple(
             sorted(
                 fqn
                 for fqn in (_fqn(n, ns) for n, ns in self.node.get_node_names_and_namespaces())
-                if fqn != self.own_name and not is_hidden(fqn)
+                if fqn != self.own_name and not is_hidden(fqn) and fqn not in gone
             )
         )
         topics = {
@@ -237,18 +249,52 @@ class Graph:
             self.spin(POLL)
 
     def names_complete(self) -> bool:
-        """Whether discovery found every participant running on this host and
+        """Whether discovery found every participant running on this host,
         each of them has told us its node names (one node per participant at
-        least; ours has our node)."""
-        writers = len(self.node.get_publishers_info_by_topic(DISCOVERY_TOPIC, no_mangle=True))
+        least; ours has our node) and its subscriptions have begun to arrive
+        (its ros_discovery_info reader is known: the subscription stream can
+        lag behind the publication one)."""
+        writers = {_prefix(i) for i in self._discovery_endpoints(publishers=True)}
         expected = local_participants(self.domain_id)
+        self.ended = set()
+        if expected is not None and localhost_only() and len(writers) > expected:
+            # More writers than live participants: one we know of has ended.
+            # After a goodbye it leaves at once; a killed one stays until its
+            # lease ends. Those whose process is gone are not waited for.
+            self.ended = self._ended_participants(writers)
+            writers -= self.ended
         if expected is not None:
-            # Localhost-only, the counts must be equal: more writers than live
-            # participants means one we know of has just ended (a previous CLI
-            # run) and is still counted, so the count says nothing yet.
-            if writers < expected or (localhost_only() and writers != expected):
+            # Localhost-only, the counts must be equal (a participant just
+            # ended may still be counted, so the count says nothing yet).
+            if len(writers) < expected or (localhost_only() and len(writers) != expected):
                 return False
-        return len(self.node.get_node_names_and_namespaces()) >= writers
+        readers = {_prefix(i) for i in self._discovery_endpoints(publishers=False)}
+        if not writers <= readers:
+            return False
+        return len(self.node.get_node_names_and_namespaces()) >= len(writers)
+
+    def _discovery_endpoints(self, publishers: bool) -> list[Any]:
+        query = (self.node.get_publishers_info_by_topic if publishers
+                 else self.node.get_subscriptions_info_by_topic)
+        return list(query(DISCOVERY_TOPIC, no_mangle=True))
+
+    def _ended_participants(self, prefixes: set[bytes]) -> set[bytes]:
+        """The participants of this host among `prefixes` whose process is gone."""
+        from catkinpy.ros.participants import process_gone
+
+        own = self.node_prefixes().get(self.own_name)
+        if own is None:
+            return set()
+        return {p for p in prefixes if p != own and p[2:4] == own[2:4] and process_gone(p)}
+
+    def node_prefixes(self) -> dict[str, bytes]:
+        """Each node's participant GUID prefix, from the /parameter_events and
+        /rosout publishers every node has (this process's own node included)."""
+        prefixes: dict[str, bytes] = {}
+        for topic in GUID_TOPICS:
+            for info in self.node.get_publishers_info_by_topic(topic):
+                prefixes.setdefault(_fqn(info.node_name, info.node_namespace), _prefix(info))
+        return prefixes
 
     def node_interfaces(self, fqn: str) -> NodeInterfaces:
         namespace, _, name = fqn.rpartition("/")
@@ -280,45 +326,6 @@ class Graph:
         return (
             names(self.node.get_publishers_info_by_topic(topic)),
             names(self.node.get_subscriptions_info_by_topic(topic)),
-        )
-
-    # ------------------------------------------------------------ lookups
-
-    def _wait_for_name(self, present: Callable[[Snapshot], bool], timeout: float) -> bool:
-        """Whether `present` holds once the graph settled; off localhost-only
-        discovery (where remote participants cannot be counted) keep looking
-        until `timeout` seconds after joining."""
-        if present(self.settle()):
-            return True
-        if localhost_only() and self.names_complete():
-            return False
-        left = timeout - self.age()
-        return self.wait_until(lambda: present(self.snapshot()), max(0.0, left))
-
-    def find_node(self, name: str, timeout: float = 3.0) -> str:
-        """The fully qualified name of a running node; RosError with close
-        matches when there is none."""
-        fqn = resolve_name(name)
-        if self._wait_for_name(lambda snap: fqn in snap.nodes, timeout):
-            return fqn
-        raise not_found("node", fqn, self.snapshot().nodes, "list the nodes: catkinpy node list")
-
-    def find_topic(self, name: str, timeout: float = 3.0) -> tuple[str, str]:
-        """(topic, ROS 2 type name) of a topic known to the graph."""
-        topic = resolve_name(name)
-        if self._wait_for_name(lambda snap: topic in snap.topics, timeout):
-            return topic, self.snapshot().topics[topic][0]
-        raise not_found(
-            "topic", topic, self.snapshot().topics, "list the topics: catkinpy topic list"
-        )
-
-    def find_service(self, name: str, timeout: float = 3.0) -> tuple[str, str]:
-        """(service, ROS 2 type name) of a service known to the graph."""
-        service = resolve_name(name)
-        if self._wait_for_name(lambda snap: service in snap.services, timeout):
-            return service, self.snapshot().services[service][0]
-        raise not_found(
-            "service", service, self.snapshot().services, "list the services: catkinpy service list"
         )
 
     def age(self) -> float:

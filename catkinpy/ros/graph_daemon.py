@@ -25,12 +25,17 @@ import signal
 import socket
 import struct
 import sys
+import threading
 import time
 from types import FrameType
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-from catkinpy.ros.daemon_client import ALONE_TIMEOUT, IDLE_TIMEOUT, PROTOCOL
+from catkinpy.ros.daemon_address import PROTOCOL
+from catkinpy.ros.daemon_client import ALONE_TIMEOUT, IDLE_TIMEOUT
 from catkinpy.ros.graph import DISCOVERY_TOPIC
+
+if TYPE_CHECKING:
+    from catkinpy.ros.graph import Graph
 
 # How often an idle daemon looks whether it is alone in the graph.
 ALONE_CHECK = 5.0
@@ -76,6 +81,8 @@ def _redirect_output(log: str | None) -> None:
             target = null
     os.dup2(target, 1)
     os.dup2(target, 2)
+    for fd in {null, target}:
+        os.close(fd)
 
 
 def _peer_uid(conn: socket.socket) -> int:
@@ -84,26 +91,48 @@ def _peer_uid(conn: socket.socket) -> int:
 
 
 class Daemon:
+    """Serves requests, each in a thread of its own, so `status` and `stop`
+    are answered at once even while the graph is being joined or settled;
+    work on the graph happens under one lock (rclpy's node and executor are
+    not shared across threads)."""
+
     def __init__(
         self, sock: socket.socket, address: str, idle_timeout: float, alone_timeout: float
     ) -> None:
-        from catkinpy.ros.graph import Graph
-
         self.sock = sock
         self.address = address
         self.idle_timeout = idle_timeout
         self.alone_timeout = alone_timeout
-        self.graph = Graph("daemon")
         self.since = time.time()
         self.requests = 0
         self.last_key: tuple[object, ...] | None = None
+        self.last_request = time.monotonic()
+        self.lock = threading.Lock()
+        self.graph: Graph | None = None
+        self.joined = threading.Event()
+        self.failure: BaseException | None = None
+        self.stopping = False
+
+    def join(self) -> None:
+        """Join the graph (in a thread: requests queue meanwhile)."""
+        from catkinpy.ros.graph import Graph
+
+        try:
+            with self.lock:
+                self.graph = Graph("daemon")
+        except BaseException as error:  # noqa: BLE001 - reported in the log, then exit
+            self.failure = error
+        finally:
+            self.joined.set()
 
     def serve(self) -> None:
-        last = time.monotonic()
+        threading.Thread(target=self.join, name="join", daemon=True).start()
         alone_since: float | None = None
-        while True:
+        while not self.stopping:
+            if self.failure is not None:
+                raise self.failure
             now = time.monotonic()
-            left = self.idle_timeout - (now - last)
+            left = self.idle_timeout - (now - self.last_request)
             if self._alone():
                 alone_since = now if alone_since is None else alone_since
                 left = min(left, self.alone_timeout - (now - alone_since))
@@ -116,64 +145,78 @@ class Daemon:
                 conn, _ = self.sock.accept()
             except TimeoutError:
                 continue
-            last = time.monotonic()
-            with conn:
-                if self._handle(conn):
-                    return
+            self.last_request = time.monotonic()
+            threading.Thread(target=self._handle, args=(conn,), daemon=True).start()
 
     def _alone(self) -> bool:
         """Whether no other participant is in the graph (no node, no command)."""
-        writers = self.graph.node.get_publishers_info_by_topic(DISCOVERY_TOPIC, no_mangle=True)
+        if not self.joined.is_set() or self.graph is None:
+            return False
+        with self.lock:
+            writers = self.graph.node.get_publishers_info_by_topic(
+                DISCOVERY_TOPIC, no_mangle=True
+            )
         return len(writers) <= 1
 
-    def _handle(self, conn: socket.socket) -> bool:
-        """Answer one request; True when it asked the daemon to stop."""
-        conn.settimeout(5.0)
-        try:
-            if _peer_uid(conn) != os.getuid():
-                return False
-            data = b""
-            while not data.endswith(b"\n") and len(data) < 1 << 16:
-                chunk = conn.recv(4096)
-                if not chunk:
-                    break
-                data += chunk
-            message = json.loads(data)
-            op = message.get("op") if isinstance(message, dict) else None
-            reply = self._answer(op)
-            conn.sendall(json.dumps(reply).encode() + b"\n")
-        except (OSError, ValueError):
-            return False  # the client went away or sent garbage: its problem
-        return op == "stop"
+    def _handle(self, conn: socket.socket) -> None:
+        """Answer one request."""
+        with conn:
+            conn.settimeout(1.0)  # a client that sends nothing must not hold on
+            try:
+                if _peer_uid(conn) != os.getuid():
+                    return
+                data = b""
+                while not data.endswith(b"\n") and len(data) < 1 << 16:
+                    chunk = conn.recv(4096)
+                    if not chunk:
+                        break
+                    data += chunk
+                message = json.loads(data)
+                op = message.get("op") if isinstance(message, dict) else None
+                reply = self._answer(op)
+                conn.sendall(json.dumps(reply).encode() + b"\n")
+            except (OSError, ValueError):
+                return  # the client went away or sent garbage: its problem
+        if op == "stop":
+            self.stopping = True
+            os.kill(os.getpid(), signal.SIGTERM)  # wakes the main thread's accept
 
     def _answer(self, op: object) -> dict[str, Any]:
         if op == "graph":
-            self.requests += 1
-            return {"ok": True, "graph": self._graph()}
+            self.joined.wait()
+            if self.graph is None:
+                return {"ok": False, "error": f"the daemon could not join: {self.failure!r}"}
+            with self.lock:
+                self.requests += 1
+                return {"ok": True, "graph": self._graph(self.graph)}
         if op in ("status", "stop"):
             return {
                 "ok": True, "pid": os.getpid(), "address": self.address,
-                "domain": self.graph.domain_id, "node": self.graph.own_name,
+                "domain": self.graph.domain_id if self.graph else None,
+                "node": self.graph.own_name if self.graph else None,
                 "since": self.since, "requests": self.requests, "protocol": PROTOCOL,
                 "idle_timeout": self.idle_timeout, "alone_timeout": self.alone_timeout,
+                "joined": self.graph is not None,
             }
         return {"ok": False, "error": f"unknown request {op!r}"}
 
-    def _graph(self) -> dict[str, Any]:
+    def _graph(self, graph: Graph) -> dict[str, Any]:
         from catkinpy.ros.graph_dump import dump_graph
 
         asked = time.monotonic()
-        snapshot = self.graph.snapshot()
+        snapshot = graph.snapshot()
         # Unchanged since the last answer and every local participant known:
         # nothing to wait for. Otherwise wait for it to settle, as a CLI would.
-        if not (self.graph.names_complete() and snapshot.key() == self.last_key):
-            snapshot = self.graph.settle(asked=asked)
+        if not (graph.names_complete() and snapshot.key() == self.last_key):
+            snapshot = graph.settle(asked=asked)
         self.last_key = snapshot.key()
-        return dump_graph(self.graph, snapshot).to_json()
+        return dump_graph(graph, snapshot).to_json()
 
     def close(self) -> None:
         self.sock.close()
-        self.graph.close()
+        # Leave the graph in one piece: wait (bounded) for a request in progress.
+        if self.lock.acquire(timeout=3.0) and self.graph is not None:
+            self.graph.close()
 
 
 def _on_signal(signum: int, frame: FrameType | None) -> None:
@@ -192,14 +235,14 @@ def main(argv: list[str] | None = None) -> int:
     sock = _listen(args.address)
     if sock is None:
         return 0  # another daemon serves this graph
-    for signum in (signal.SIGTERM, signal.SIGINT, signal.SIGHUP):
-        signal.signal(signum, _on_signal)
-    if ready is not None:
-        os.write(ready, b"1")
-        os.close(ready)
-        _redirect_output(args.log)
     daemon = None
     try:
+        for signum in (signal.SIGTERM, signal.SIGINT, signal.SIGHUP):
+            signal.signal(signum, _on_signal)
+        if ready is not None:
+            os.write(ready, b"1")
+            os.close(ready)
+            _redirect_output(args.log)
         daemon = Daemon(sock, args.address, args.idle_timeout, args.alone_timeout)
         daemon.serve()
     except Stop:

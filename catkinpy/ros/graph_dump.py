@@ -14,9 +14,6 @@ from typing import Any
 
 from catkinpy.ros.graph import Graph, NodeInterfaces, Snapshot
 
-# Every node publishes these, so their endpoints carry each node's participant GUID.
-GUID_TOPICS = ("/rosout", "/parameter_events")
-
 
 @dataclass(frozen=True)
 class GraphDump:
@@ -75,11 +72,7 @@ def dump_graph(graph: Graph, snapshot: Snapshot) -> GraphDump:
     settled on `snapshot`."""
     interfaces = {node: graph.node_interfaces(node) for node in snapshot.nodes}
     endpoints = {topic: graph.topic_endpoints(topic) for topic in snapshot.topics}
-    prefixes: dict[str, str] = {}
-    for topic in GUID_TOPICS:
-        for info in graph.node.get_publishers_info_by_topic(topic):
-            fqn = info.node_namespace.rstrip("/") + "/" + info.node_name
-            prefixes.setdefault(fqn, bytes(info.endpoint_gid)[:12].hex())
+    prefixes = {node: prefix.hex() for node, prefix in graph.node_prefixes().items()}
     # Our own node publishes /parameter_events too: its prefix holds this host's id.
     host = prefixes.get(graph.own_name, "")[4:8]
     return GraphDump(snapshot, interfaces, endpoints, prefixes, host, graph.names_complete())

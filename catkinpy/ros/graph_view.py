@@ -11,9 +11,9 @@ import time
 from collections.abc import Callable
 from types import TracebackType
 
-from catkinpy.errors import RosError
 from catkinpy.ros import daemon_client
-from catkinpy.ros.graph import NodeInterfaces, Snapshot, not_found, resolve_name
+from catkinpy.ros.daemon_address import daemon_address, daemon_disabled
+from catkinpy.ros.graph import Graph, NodeInterfaces, Snapshot, not_found, resolve_name
 from catkinpy.ros.graph_dump import GraphDump
 from catkinpy.ros.participants import localhost_only
 
@@ -39,6 +39,9 @@ class GraphView:
         exc: BaseException | None,
         tb: TracebackType | None,
     ) -> None:
+        self.close()
+
+    def close(self) -> None:
         self._close()
 
     def refresh(self) -> GraphDump:
@@ -124,41 +127,56 @@ class GraphView:
         )
 
 
-def direct_view(verb: str) -> GraphView:
-    """A view from this process's own look at the graph (imports rclpy)."""
-    from catkinpy.ros.graph import Graph
+def view_of(graph: Graph, close: bool = False) -> GraphView:
+    """A view of `graph`, this process's own look at the graph (closing the
+    view closes the graph when `close`)."""
     from catkinpy.ros.graph_dump import dump_graph
-
-    graph = Graph(verb)
 
     def fetch() -> GraphDump:
         return dump_graph(graph, graph.settle())
 
-    return GraphView(fetch, graph.close)
+    return GraphView(fetch, graph.close if close else lambda: None)
+
+
+def direct_view(verb: str) -> GraphView:
+    """A view from this process joining the graph itself (imports rclpy)."""
+    from catkinpy.ros.graph import Graph
+
+    return view_of(Graph(verb), close=True)
+
+
+# What a dump from a daemon of another catkinpy version could fail with.
+DECODE_ERRORS = (KeyError, TypeError, ValueError, AttributeError)
 
 
 def open_view(verb: str, no_daemon: bool = False) -> GraphView:
     """The graph for a read-only verb: from the graph daemon (started when
     none runs), or joined by this process with --no-daemon,
-    CATKINPY_NO_DAEMON=1, or when the daemon cannot be had."""
-    if no_daemon or daemon_client.daemon_disabled():
+    CATKINPY_NO_DAEMON=1, or whenever the daemon cannot be had (none could
+    be started, it hangs, it ended mid-command, its answer is not a dump):
+    the same answers either way."""
+    if no_daemon or daemon_disabled():
         return direct_view(verb)
-    address = daemon_client.daemon_address()
+    address = daemon_address()
     try:
-        first = daemon_client.graph_reply(address)
-    except daemon_client.DaemonGone:
+        first = GraphDump.from_json(daemon_client.graph_reply(address))
+    except (daemon_client.DaemonGone, *DECODE_ERRORS):
         return direct_view(verb)
-    replies = [first]
+    pending = [first]
+    direct: list[GraphView] = []
 
     def fetch() -> GraphDump:
-        try:
-            data = replies.pop() if replies else daemon_client.graph_reply(address, start=False)
-            return GraphDump.from_json(data)
-        except (daemon_client.DaemonGone, KeyError, TypeError, ValueError) as error:
-            raise RosError(
-                f"the graph daemon stopped answering ({error})",
-                hint=f"run the command again, or add --no-daemon (log: "
-                f"{daemon_client.log_path(os.environ)})",
-            ) from error
+        if pending:
+            return pending.pop()
+        if not direct:
+            try:
+                return GraphDump.from_json(daemon_client.graph_reply(address, start=False))
+            except (daemon_client.DaemonGone, *DECODE_ERRORS):
+                direct.append(direct_view(verb))
+        return direct[0].refresh()
 
-    return GraphView(fetch, lambda: None)
+    def close() -> None:
+        for view in direct:
+            view.close()
+
+    return GraphView(fetch, close)

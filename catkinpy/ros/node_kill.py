@@ -26,9 +26,9 @@ from pathlib import Path
 
 from catkinpy.errors import RosError
 from catkinpy.ros.graph import Graph, not_found, resolve_name
+from catkinpy.ros.participants import pid_bits
 from catkinpy.ros.process import BOOTSTRAP_VAR
 
-EPROSIMA = b"\x01\x0f"
 PROC = Path("/proc")
 INT_WAIT = 2.0
 TERM_WAIT = 2.0
@@ -41,13 +41,6 @@ class NodeProcess:
     prefix: bytes
     # Other nodes living in the same process (they end with it).
     siblings: tuple[str, ...] = ()
-
-
-def pid_bits(prefix: bytes) -> int | None:
-    """The low 16 bits of the pid in a Fast DDS GUID prefix; None for other vendors."""
-    if len(prefix) < 8 or prefix[:2] != EPROSIMA:
-        return None
-    return int.from_bytes(prefix[4:6], "little")
 
 
 def _read(path: Path) -> bytes | None:
@@ -172,17 +165,14 @@ class NodeKiller:
 
     def _prefixes(self) -> dict[str, bytes]:
         """Every node's participant GUID prefix (this CLI's own included)."""
-        prefixes: dict[str, bytes] = {}
-        for topic in ("/rosout", "/parameter_events"):
-            for info in self.graph.node.get_publishers_info_by_topic(topic):
-                fqn = info.node_namespace.rstrip("/") + "/" + info.node_name
-                prefixes.setdefault(fqn, bytes(info.endpoint_gid)[:12])
-        return prefixes
+        return self.graph.node_prefixes()
 
     def locate(self, name: str) -> NodeProcess:
         fqn = resolve_name(name)
         if fqn not in self.nodes:
-            fqn = self.graph.find_node(name)  # waits for discovery; close matches if unknown
+            from catkinpy.ros.graph_view import view_of
+
+            fqn = view_of(self.graph).find_node(name)  # waits; close matches if unknown
         prefixes = self._prefixes()
         if fqn not in prefixes:
             self.graph.wait_until(lambda: fqn in self._prefixes(), 1.0)

@@ -14,6 +14,8 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
+EPROSIMA = b"\x01\x0f"
+
 
 def local_participants(domain_id: int) -> int | None:
     """How many RTPS participants of `domain_id` run on this machine (counted
@@ -41,3 +43,28 @@ def localhost_only() -> bool:
     if os.environ.get("ROS_AUTOMATIC_DISCOVERY_RANGE", "").upper() == "LOCALHOST":
         return True
     return os.environ.get("ROS_LOCALHOST_ONLY", "") == "1"
+
+
+def pid_bits(prefix: bytes) -> int | None:
+    """The low 16 bits of the pid in a Fast DDS GUID prefix (bytes 4-5,
+    little endian; see node_kill.py); None for other vendors."""
+    if len(prefix) < 8 or prefix[:2] != EPROSIMA:
+        return None
+    return int.from_bytes(prefix[4:6], "little")
+
+
+def process_gone(prefix: bytes) -> bool:
+    """Whether no process at all could own the participant `prefix` of this
+    host: none has a pid with its low 16 bits. (Any candidate counts as its
+    owner: a live node must never be taken for a dead one.)"""
+    bits = pid_bits(prefix)
+    if bits is None:
+        return False
+    try:
+        limit = int(Path("/proc/sys/kernel/pid_max").read_text())
+    except (OSError, ValueError):
+        limit = 1 << 22
+    for pid in range(bits or 1 << 16, limit + 1, 1 << 16):
+        if os.path.exists(f"/proc/{pid}"):
+            return False
+    return True

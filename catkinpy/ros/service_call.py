@@ -44,7 +44,9 @@ def _service_type(graph: Graph, name: str) -> tuple[str, str]:
         types = known()
         if types:
             return service, types[0]
-    return graph.find_service(name)
+    from catkinpy.ros.graph_view import view_of
+
+    return view_of(graph).find_service(name)
 
 
 def call_service(

@@ -233,7 +233,8 @@ def run_demo(emit: Emit, home: Path | None = None) -> DemoResult:
             demo.launch()
         finally:
             # `run` and `launch` started the graph daemon of the demo's private domain.
-            from catkinpy.ros.daemon_client import daemon_address, stop_daemon
+            from catkinpy.ros.daemon_address import daemon_address
+            from catkinpy.ros.daemon_client import stop_daemon
 
             stop_daemon(daemon_address(demo.env))
     demo.result.seconds = time.monotonic() - started

@@ -14,7 +14,8 @@ import time
 
 import pytest
 
-from catkinpy.ros.daemon_client import daemon_address, daemon_status, running_addresses
+from catkinpy.ros.daemon_address import daemon_address, running_addresses
+from catkinpy.ros.daemon_client import daemon_status
 from tests.support.daemons import domain_daemons
 from tests.support.graph import GraphProbe
 from tests.support.inspect_graph import catkinpy, start_server, start_talker, wait_in_graph
@@ -195,3 +196,28 @@ def test_the_daemon_ends_once_it_is_alone_in_the_graph(
     talker.stop()
     wait_for(lambda: not _alive(pid), 20, what="the daemon, alone, to end")
     assert address not in running_addresses()
+
+
+def test_a_hung_daemon_is_not_waited_for(
+    procs: ProcessGroup, graph: GraphProbe, ros_env: dict[str, str]
+) -> None:
+    start_talker(procs)
+    wait_in_graph(graph, "/talker")
+    assert catkinpy(ros_env, "daemon", "start").code == 0
+    pid = _status_pid(ros_env)
+    assert pid is not None
+    os.kill(pid, signal.SIGSTOP)
+    try:
+        started = time.monotonic()
+        result = catkinpy(ros_env, "node", "list")
+        assert result.code == 0, result.err
+        assert "/talker" in result.out.split()  # answered by joining the graph itself
+        assert time.monotonic() - started < 10.0
+        status = catkinpy(ros_env, "daemon", "status")
+        assert status.out.startswith(f"The daemon is running but not answering (pid {pid})")
+        stopped = catkinpy(ros_env, "daemon", "stop")
+        assert stopped.out == "The daemon has been stopped\n"
+        wait_for(lambda: not _alive(pid), 10, what="the hung daemon to be ended")
+    finally:
+        if _alive(pid):
+            os.kill(pid, signal.SIGKILL)

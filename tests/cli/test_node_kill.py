@@ -9,7 +9,8 @@ import sys
 
 import pytest
 
-from catkinpy.ros.node_kill import candidate_pids, is_node_process, pid_bits
+from catkinpy.ros.node_kill import candidate_pids, is_node_process
+from catkinpy.ros.participants import pid_bits
 from tests.support.graph import GraphProbe
 from tests.support.inspect_graph import catkinpy, start_node, start_server, start_talker
 from tests.support.procs import ProcessGroup, wait_for

@@ -134,7 +134,8 @@ def test_run_node_params_and_ctrl_c(
 def test_run_starts_the_graph_daemon_for_the_next_node_list(
     workspace: Path, procs: ProcessGroup, graph: GraphProbe, ros_env: dict[str, str]
 ) -> None:
-    from catkinpy.ros.daemon_client import daemon_address, daemon_status, running_addresses
+    from catkinpy.ros.daemon_address import daemon_address, running_addresses
+    from catkinpy.ros.daemon_client import daemon_status
 
     address = daemon_address(ros_env)
     assert address not in running_addresses()

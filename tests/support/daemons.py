@@ -2,7 +2,13 @@
 
 from __future__ import annotations
 
-from catkinpy.ros.daemon_client import address_domain, running_addresses, stop_daemon
+import os
+import signal
+import time
+from pathlib import Path
+
+from catkinpy.ros.daemon_address import PREFIX, address_domain, running_addresses
+from catkinpy.ros.daemon_client import DAEMON_MODULE, stop_daemon
 
 
 def domain_daemons(domain: int) -> list[str]:
@@ -10,11 +16,34 @@ def domain_daemons(domain: int) -> list[str]:
     return [a for a in running_addresses() if address_domain(a) == str(domain)]
 
 
+def _daemon_processes(domain: int) -> list[int]:
+    """Daemon processes of ours for `domain`, listening yet or not (one that
+    `run` started in the background may still be coming up)."""
+    mine = f"{PREFIX}{os.getuid()}-{domain}-".encode()
+    found = []
+    for entry in Path("/proc").iterdir():
+        if not entry.name.isdigit():
+            continue
+        try:
+            args = (entry / "cmdline").read_bytes().split(b"\0")
+        except OSError:
+            continue
+        if DAEMON_MODULE.encode() in args and any(a.startswith(mine) for a in args):
+            found.append(int(entry.name))
+    return found
+
+
 def stop_domain_daemons(domain: int) -> list[int]:
     """Stop every daemon of ours on `domain` (each test has its own); their pids."""
-    stopped = []
-    for address in domain_daemons(domain):
-        pid = stop_daemon(address)
-        if pid is not None:
-            stopped.append(pid)
+    stopped = [pid for a in domain_daemons(domain) if (pid := stop_daemon(a)) is not None]
+    for pid in _daemon_processes(domain):
+        for sig in (signal.SIGTERM, signal.SIGKILL):
+            try:
+                os.kill(pid, sig)
+            except ProcessLookupError:
+                break
+            end = time.monotonic() + 3.0
+            while os.path.exists(f"/proc/{pid}") and time.monotonic() < end:
+                time.sleep(0.01)
+        stopped.append(pid)
     return stopped
