@@ -18,9 +18,9 @@ from catkinpy.ros.echo_fields import (
     selection_text,
     topic_prefixes,
 )
-from catkinpy.ros.graph import SETTLE_DEADLINE, Graph, not_found, resolve_name
+from catkinpy.ros.graph import SETTLE_DEADLINE, Graph, resolve_name
 from catkinpy.ros.interfaces import message_class, ros1_name
-from catkinpy.ros.subscribe import subscription_qos, wait_for_publisher
+from catkinpy.ros.subscribe import nothing_published, subscription_qos, wait_for_publisher
 
 
 def echo(
@@ -91,7 +91,7 @@ def split_topic(
         on_waiting(f"WARNING: topic [{full}] does not appear to be published yet")
         left = None if timeout is None else max(0.0, timeout - graph.age())
         if not graph.wait_until(seen, left):
-            raise _nothing_published(graph, full, timeout)
+            raise nothing_published(graph, full, timeout)
     if published():
         return full, ""
     # A prefix showed up first; a longer one (or the name itself) may come
@@ -105,14 +105,3 @@ def split_topic(
     return prefix, full[len(prefix) :]
 
 
-def _nothing_published(graph: Graph, topic: str, timeout: float | None) -> RosError:
-    known = graph.snapshot().topics
-    waited = f"within {timeout:.1f} s" if timeout is not None else ""
-    if topic in known:
-        return RosError(
-            f"no publisher on [{topic}] {waited}",
-            hint="start the node that publishes it, or give --timeout more seconds",
-        )
-    error = not_found("topic", topic, known, "start the node that publishes it")
-    error.message += f": nothing published it {waited}"
-    return error

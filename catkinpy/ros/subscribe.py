@@ -24,18 +24,24 @@ def wait_for_publisher(
         on_waiting(f"WARNING: topic [{topic}] does not appear to be published yet")
         left = None if timeout is None else max(0.0, timeout - graph.age())
         if not graph.wait_until(published, left):
-            known = graph.snapshot().topics
-            waited = f"within {timeout:.1f} s" if timeout is not None else ""
-            if topic in known:
-                raise RosError(
-                    f"no publisher on [{topic}] {waited}",
-                    hint="start the node that publishes it, or give --timeout more seconds",
-                )
-            error = not_found("topic", topic, known, "start the node that publishes it")
-            error.message += f": nothing published it {waited}"
-            raise error
+            raise nothing_published(graph, topic, timeout)
     infos = graph.node.get_publishers_info_by_topic(topic)
     return topic, str(infos[0].topic_type)
+
+
+def nothing_published(graph: Graph, topic: str, timeout: float | None) -> RosError:
+    """The error for a topic nobody published within `timeout` seconds
+    (known but unpublished, or unknown with close matches)."""
+    known = graph.snapshot().topics
+    waited = f"within {timeout:.1f} s" if timeout is not None else ""
+    if topic in known:
+        return RosError(
+            f"no publisher on [{topic}] {waited}",
+            hint="start the node that publishes it, or give --timeout more seconds",
+        )
+    error = not_found("topic", topic, known, "start the node that publishes it")
+    error.message += f": nothing published it {waited}"
+    return error
 
 
 def subscription_qos(graph: Graph, topic: str, depth: int = 10) -> Any:
