@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import os
 import sys
+import time
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -20,8 +21,17 @@ from tests.support.daemons import stop_domain_daemons
 from tests.support.graph import GraphProbe
 from tests.support.procs import ProcessGroup
 from tests.support.ros_domain import next_domain_id, release_domain
+from tests.support.shm import remove_dead_segments
 
 REPO = Path(__file__).resolve().parent.parent
+STARTED = time.time()
+
+
+def pytest_sessionfinish(session: pytest.Session, exitstatus: int) -> None:
+    """Once per run (the xdist controller, or a plain run): remove the shared
+    memory of the nodes the tests killed on purpose."""
+    if not hasattr(session.config, "workerinput"):
+        remove_dead_segments(STARTED - 1.0)
 CATKINPY = [sys.executable, "-m", "catkinpy"]
 
 

@@ -59,6 +59,13 @@ def daemon_stop(
 
     addresses = running_addresses() if all_domains else [daemon_address()]
     stopped = [a for a in addresses if daemon_client.stop_daemon(a) is not None]
+    stuck = [a for a in stopped if daemon_client.daemon_pid(a) is not None]
+    if stuck:
+        from catkinpy.errors import RosError
+
+        pid = daemon_client.daemon_pid(stuck[0])
+        raise RosError(f"could not stop the graph daemon (pid {pid})",
+                       hint="it does not look like a catkinpy daemon: end it yourself")
     if all_domains:
         print(f"Stopped {len(stopped)} daemon{'s' if len(stopped) != 1 else ''}")
     else:

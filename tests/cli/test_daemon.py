@@ -198,26 +198,37 @@ def test_the_daemon_ends_once_it_is_alone_in_the_graph(
     assert address not in running_addresses()
 
 
+# A daemon that accepts and never answers. Not a stopped real daemon: a
+# SIGSTOPped DDS participant keeps its shared-memory port locked and disturbs
+# every other participant of the machine. Its argv names the daemon module, as
+# a real daemon's does (stop only signals processes that look like one).
+HUNG_DAEMON = """
+import socket, sys, time
+sock = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
+sock.bind("\\0" + sys.argv[2])
+sock.listen(8)
+print("listening", flush=True)
+held = []
+while True:
+    held.append(sock.accept()[0])
+"""
+
+
 def test_a_hung_daemon_is_not_waited_for(
     procs: ProcessGroup, graph: GraphProbe, ros_env: dict[str, str]
 ) -> None:
     start_talker(procs)
     wait_in_graph(graph, "/talker")
-    assert catkinpy(ros_env, "daemon", "start").code == 0
-    pid = _status_pid(ros_env)
-    assert pid is not None
-    os.kill(pid, signal.SIGSTOP)
-    try:
-        started = time.monotonic()
-        result = catkinpy(ros_env, "node", "list")
-        assert result.code == 0, result.err
-        assert "/talker" in result.out.split()  # answered by joining the graph itself
-        assert time.monotonic() - started < 10.0
-        status = catkinpy(ros_env, "daemon", "status")
-        assert status.out.startswith(f"The daemon is running but not answering (pid {pid})")
-        stopped = catkinpy(ros_env, "daemon", "stop")
-        assert stopped.out == "The daemon has been stopped\n"
-        wait_for(lambda: not _alive(pid), 10, what="the hung daemon to be ended")
-    finally:
-        if _alive(pid):
-            os.kill(pid, signal.SIGKILL)
+    address = daemon_address(ros_env)
+    hung = procs.start([sys.executable, "-c", HUNG_DAEMON, "catkinpy.ros.graph_daemon", address])
+    hung.wait_output("^listening$")
+    started = time.monotonic()
+    result = catkinpy(ros_env, "node", "list")
+    assert result.code == 0, result.err
+    assert "/talker" in result.out.split()  # answered by joining the graph itself
+    assert time.monotonic() - started < 10.0
+    status = catkinpy(ros_env, "daemon", "status")
+    assert status.out.startswith(f"The daemon is running but not answering (pid {hung.pid})")
+    stopped = catkinpy(ros_env, "daemon", "stop")
+    assert stopped.out == "The daemon has been stopped\n"
+    wait_for(lambda: hung.popen.poll() is not None, 10, what="the hung daemon to be ended")
