@@ -21,6 +21,21 @@
   graph sooner; it must stay well above the announcement period.
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <!--
+    Fast DDS prints its own errors and warnings on stdout by default, where they
+    mix with what catkinpy's commands print (rostopic echo | ... pipelines) and
+    with a node's output: send warnings and errors to stderr instead.
+  -->
+  <log>
+    <use_default>FALSE</use_default>
+    <consumer>
+      <class>StdoutErrConsumer</class>
+      <property>
+        <name>stderr_threshold</name>
+        <value>Log::Kind::Warning</value>
+      </property>
+    </consumer>
+  </log>
   <profiles>
     <transport_descriptors>
       <transport_descriptor>

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import re
+from pathlib import Path
 
 import pytest
 
@@ -134,3 +135,23 @@ def test_node_info_prints_pid_and_connections(
     assert listener.code == 0, listener.err
     assert " * topic: /counter\n    * to: /talker\n    * direction: inbound\n" in listener.out
     assert "\nPid: " in listener.out
+
+
+def test_fast_dds_messages_go_to_stderr(ros_env: dict[str, str], tmp_path: Path) -> None:
+    """The shipped profile sends Fast DDS's own errors to stderr: stdout stays
+    what the command prints (here an error is provoked with a transport that
+    may use no interface)."""
+    from catkinpy.resources import fastdds_profile
+
+    text = fastdds_profile().read_text(encoding="utf-8").replace(
+        "<type>UDPv4</type>",
+        "<type>UDPv4</type><interfaceWhiteList><address>10.99.99.99</address>"
+        "</interfaceWhiteList>",
+    )
+    profile = tmp_path / "profile.xml"
+    profile.write_text(text, encoding="utf-8")
+    env = dict(ros_env, FASTRTPS_DEFAULT_PROFILES_FILE=str(profile))
+    result = catkinpy(env, "node", "list", "--no-daemon")
+    assert result.code == 0, result.err
+    assert result.out == ""
+    assert "TRANSPORT_UDPV4" in result.err
