@@ -16,6 +16,7 @@ from pathlib import Path
 import pytest
 
 from catkinpy.resources import fastdds_profile
+from catkinpy.ros.daemon_address import NO_DAEMON_VAR
 from catkinpy.ros.process import PROFILE_VARS, node_environment
 from tests.support.daemons import stop_domain_daemons
 from tests.support.graph import GraphProbe
@@ -25,6 +26,10 @@ from tests.support.shm import remove_dead_segments
 
 REPO = Path(__file__).resolve().parent.parent
 STARTED = time.time()
+# Tests without a domain of their own (fake programs under `catkinpy run`, CLI
+# errors) must not start graph daemons on the developer's own ROS_DOMAIN_ID;
+# `ros_env` turns the daemon back on for the tests that have one.
+os.environ[NO_DAEMON_VAR] = "1"
 
 
 def pytest_sessionfinish(session: pytest.Session, exitstatus: int) -> None:
@@ -60,7 +65,7 @@ def ros_env(home: Path, monkeypatch: pytest.MonkeyPatch) -> Iterator[dict[str, s
     # The in-process probe (fixture `graph`) discovers like the CLI and nodes do.
     if not any(os.environ.get(var) for var in PROFILE_VARS):
         monkeypatch.setenv(PROFILE_VARS[0], str(fastdds_profile()))
-    for key in ("ROS_PACKAGE_PATH", "CATKINPY_WORKSPACES"):
+    for key in ("ROS_PACKAGE_PATH", "CATKINPY_WORKSPACES", NO_DAEMON_VAR):
         monkeypatch.delenv(key, raising=False)
     try:
         yield node_environment(dict(os.environ))

@@ -42,6 +42,7 @@ SETTLE_QUIET = 0.1
 SETTLE_DEADLINE = 1.5
 FRESH_AGE = 3.0
 FRESH_QUIET = 0.25
+MISSING_GRACE = 2.5
 DISCOVERY_TOPIC = "ros_discovery_info"
 # Every node publishes these, so their endpoints carry each node's participant GUID.
 GUID_TOPICS = ("/rosout", "/parameter_events")
@@ -141,6 +142,8 @@ class Graph:
         self.closed = False
         # Participants found whose process was killed (see names_complete).
         self.ended: set[bytes] = set()
+        # Whether the view is known to lack participants or node names.
+        self.missing = False
         self.domain_id: int = self.context.get_domain_id()
 
     def __enter__(self) -> Graph:
@@ -244,7 +247,12 @@ class Graph:
             now = time.monotonic()
             if latest.key() != current.key():
                 current, changed = latest, now
-            if now >= end or (self.age() >= minimum and now - changed >= quiet and complete):
+            if complete and self.age() >= minimum and now - changed >= quiet:
+                return current
+            # Past the deadline, wait on (bounded) only while something is known
+            # to be missing (seen after a participant was SIGKILLed: a peer's
+            # node names sent to its successor are lost until resent).
+            if now >= end and not (self.missing and now < end + MISSING_GRACE):
                 return current
             self.spin(POLL)
 
@@ -263,6 +271,10 @@ class Graph:
             # lease ends. Those whose process is gone are not waited for.
             self.ended = self._ended_participants(writers)
             writers -= self.ended
+        names = len(self.node.get_node_names_and_namespaces())
+        # Known to be incomplete: participants run here that discovery has not
+        # found, or found ones have not told their node names yet.
+        self.missing = (expected is not None and len(writers) < expected) or names < len(writers)
         if expected is not None:
             # Localhost-only, the counts must be equal (a participant just
             # ended may still be counted, so the count says nothing yet).
@@ -271,7 +283,7 @@ class Graph:
         readers = {_prefix(i) for i in self._discovery_endpoints(publishers=False)}
         if not writers <= readers:
             return False
-        return len(self.node.get_node_names_and_namespaces()) >= len(writers)
+        return names >= len(writers)
 
     def _discovery_endpoints(self, publishers: bool) -> list[Any]:
         query = (self.node.get_publishers_info_by_topic if publishers

@@ -39,6 +39,8 @@ if TYPE_CHECKING:
 
 # How often an idle daemon looks whether it is alone in the graph.
 ALONE_CHECK = 5.0
+# Graph("daemon") names its hidden node _catkinpy_daemon_<pid>.
+DAEMON_NODE_PREFIX = "_catkinpy_daemon_"
 
 
 class Stop(Exception):
@@ -149,14 +151,17 @@ class Daemon:
             threading.Thread(target=self._handle, args=(conn,), daemon=True).start()
 
     def _alone(self) -> bool:
-        """Whether no other participant is in the graph (no node, no command)."""
+        """Whether nobody but graph daemons is in the graph (no node, no
+        command): daemons of other installations or discovery settings on
+        the same domain must not keep each other alive."""
         if not self.joined.is_set() or self.graph is None:
             return False
         with self.lock:
-            writers = self.graph.node.get_publishers_info_by_topic(
-                DISCOVERY_TOPIC, no_mangle=True
-            )
-        return len(writers) <= 1
+            node = self.graph.node
+            participants = len(node.get_publishers_info_by_topic(DISCOVERY_TOPIC, no_mangle=True))
+            names = [name for name, _ in node.get_node_names_and_namespaces()]
+        daemons = sum(1 for name in names if name.startswith(DAEMON_NODE_PREFIX))
+        return daemons == len(names) and participants <= daemons
 
     def _handle(self, conn: socket.socket) -> None:
         """Answer one request."""

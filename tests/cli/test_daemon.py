@@ -232,3 +232,21 @@ def test_a_hung_daemon_is_not_waited_for(
     stopped = catkinpy(ros_env, "daemon", "stop")
     assert stopped.out == "The daemon has been stopped\n"
     wait_for(lambda: hung.popen.poll() is not None, 10, what="the hung daemon to be ended")
+
+
+def test_daemons_do_not_keep_each_other_alive(ros_env: dict[str, str]) -> None:
+    # Two daemons of one domain (another setting, same graph): nobody else is there.
+    other_env = dict(ros_env, RMW_IMPLEMENTATION="rmw_fastrtps_cpp")
+    pids = []
+    for env in (ros_env, other_env):
+        address = daemon_address(env)
+        done = subprocess.run(
+            [sys.executable, "-m", "catkinpy.ros.graph_daemon", "--address", address,
+             "--alone-timeout", "1"], env=env, timeout=20,
+        )
+        assert done.returncode == 0
+        status = daemon_status(address)
+        assert status is not None
+        pids.append(int(status["pid"]))
+    assert daemon_address(ros_env) != daemon_address(other_env)
+    wait_for(lambda: not any(_alive(pid) for pid in pids), 20, what="the daemons, alone, to end")
