@@ -45,6 +45,19 @@ def test_reference_files_pass(step_id: str, home: Path, ros_env: dict[str, str])
     assert all(result.ok for result in results), report(results)
 
 
+@pytest.mark.ros
+@pytest.mark.timeout(90)
+@pytest.mark.parametrize("step_id", [step.id for step in STEPS if step.number >= 3])
+def test_a_finished_workspace_passes_every_earlier_step(
+    step_id: str, home: Path, ros_env: dict[str, str]
+) -> None:
+    """The final node passes each earlier step's check too, so `tutorial
+    next` never sends a learner who is done back to an earlier step."""
+    workspace = workspace_at(STEPS[-1], home)
+    results = run_checks(find_step(step_id, STEPS), workspace, check_env(ros_env))
+    assert all(result.ok for result in results), report(results)
+
+
 def _edit_node(workspace: Path, old: str, new: str) -> None:
     path = workspace / "src" / "tutorial_pkg" / NODE_FILE
     text = path.read_text(encoding="utf-8")
