@@ -40,6 +40,19 @@ def _status_pid(env: dict[str, str]) -> int | None:
     return int(match.group(1)) if match else None
 
 
+def _start_daemon(env: dict[str, str], *options: str) -> tuple[int, dict[str, object]]:
+    """Start a daemon for `env` with `options`; its pid and status."""
+    address = daemon_address(env)
+    done = subprocess.run(
+        [sys.executable, "-m", "catkinpy.ros.graph_daemon", "--address", address, *options],
+        env=env, timeout=20,
+    )
+    assert done.returncode == 0
+    status = daemon_status(address)
+    assert status is not None
+    return int(status["pid"]), status
+
+
 def _requests(env: dict[str, str]) -> int:
     status = daemon_status(daemon_address(env))
     assert status is not None
@@ -159,14 +172,8 @@ def test_two_starts_at_once_leave_one_daemon(ros_env: dict[str, str]) -> None:
 def test_the_daemon_ends_after_its_idle_timeout(ros_env: dict[str, str]) -> None:
     address = daemon_address(ros_env)
     started = time.monotonic()
-    done = subprocess.run(
-        [sys.executable, "-m", "catkinpy.ros.graph_daemon", "--address", address,
-         "--idle-timeout", "1.5"], env=ros_env, timeout=20,
-    )
-    assert done.returncode == 0
-    status = daemon_status(address)
-    assert status is not None and status["idle_timeout"] == 1.5
-    pid = int(status["pid"])
+    pid, status = _start_daemon(ros_env, "--idle-timeout", "1.5")
+    assert status["idle_timeout"] == 1.5
     wait_for(lambda: not _alive(pid), 15, what="the idle daemon to end")
     assert time.monotonic() - started >= 1.5
     assert address not in running_addresses()
@@ -178,14 +185,7 @@ def test_the_daemon_ends_once_it_is_alone_in_the_graph(
     # No in-process probe here: it would keep the daemon company.
     talker = start_talker(procs)
     address = daemon_address(ros_env)
-    done = subprocess.run(
-        [sys.executable, "-m", "catkinpy.ros.graph_daemon", "--address", address,
-         "--alone-timeout", "1"], env=ros_env, timeout=20,
-    )
-    assert done.returncode == 0
-    status = daemon_status(address)
-    assert status is not None
-    pid = int(status["pid"])
+    pid, _ = _start_daemon(ros_env, "--alone-timeout", "1")
     # While the talker runs the daemon stays, well past its alone timeout.
     wait_for(lambda: "/talker" in catkinpy(ros_env, "node", "list").out.split(), 10,
              what="the daemon to see /talker")
@@ -239,14 +239,6 @@ def test_daemons_do_not_keep_each_other_alive(ros_env: dict[str, str]) -> None:
     other_env = dict(ros_env, RMW_IMPLEMENTATION="rmw_fastrtps_cpp")
     pids = []
     for env in (ros_env, other_env):
-        address = daemon_address(env)
-        done = subprocess.run(
-            [sys.executable, "-m", "catkinpy.ros.graph_daemon", "--address", address,
-             "--alone-timeout", "1"], env=env, timeout=20,
-        )
-        assert done.returncode == 0
-        status = daemon_status(address)
-        assert status is not None
-        pids.append(int(status["pid"]))
+        pids.append(_start_daemon(env, "--alone-timeout", "1")[0])
     assert daemon_address(ros_env) != daemon_address(other_env)
     wait_for(lambda: not any(_alive(pid) for pid in pids), 20, what="the daemons, alone, to end")
