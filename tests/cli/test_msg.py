@@ -95,17 +95,21 @@ def _user_env() -> dict[str, str]:
     return {k: v for k, v in os.environ.items() if k not in hidden}
 
 
-def _best_of(argv: list[str], runs: int = 7) -> float:
-    """Least CPU time (user + system) of `runs` runs: on a shared 2-core
-    machine wall time measures the neighbours as much as the command."""
-    best = float("inf")
-    for _ in range(runs):
-        before = resource.getrusage(resource.RUSAGE_CHILDREN)
-        subprocess.run(argv, check=True, capture_output=True, env=_user_env())
-        after = resource.getrusage(resource.RUSAGE_CHILDREN)
-        used = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
-        best = min(best, used)
-    return best
+def _cpu_of(argv: list[str]) -> float:
+    """CPU time (user + system) of one run: on a shared 2-core machine wall
+    time measures the neighbours as much as the command."""
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    subprocess.run(argv, check=True, capture_output=True, env=_user_env())
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+
+
+def _best_ratio(argv: list[str], runs: int = 12) -> tuple[float, float]:
+    """(least CPU time of `argv`, least of `python -c pass`), the two run in
+    turns so both see the same neighbours (the suite runs on 2 workers)."""
+    baseline = [sys.executable, "-c", "pass"]
+    pairs = [(_cpu_of(argv), _cpu_of(baseline)) for _ in range(runs)]
+    return min(p[0] for p in pairs), min(p[1] for p in pairs)
 
 
 def test_verb_help_is_fast_and_imports_no_rclpy() -> None:
@@ -118,7 +122,6 @@ def test_verb_help_is_fast_and_imports_no_rclpy() -> None:
         "assert not bad, bad\n"
     )
     subprocess.run([sys.executable, "-c", code], check=True, capture_output=True)
-    baseline = _best_of([sys.executable, "-c", "pass"])
     for verb in (["topic", "echo"], ["node", "info"], ["service", "call"], ["msg", "show"]):
-        took = _best_of([sys.executable, "-m", "catkinpy", *verb, "--help"])
+        took, baseline = _best_ratio([sys.executable, "-m", "catkinpy", *verb, "--help"])
         assert took < 3 * baseline, (verb, took, baseline)
