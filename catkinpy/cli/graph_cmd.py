@@ -7,6 +7,8 @@ from typing import Annotated
 
 import typer
 
+from catkinpy.cli.inspect_cmds import NO_DAEMON_HELP
+
 FORMATS = (".dot", ".gv", ".svg", ".png", ".html", ".htm")
 
 
@@ -33,10 +35,7 @@ def graph_command(
     builtin: bool = typer.Option(
         False, "--builtin", help="Lay out with catkinpy even if Graphviz `dot` is installed."
     ),
-    no_daemon: bool = typer.Option(
-        False, "--no-daemon", help="Join the graph from this command instead of asking the "
-        "graph daemon."
-    ),
+    no_daemon: bool = typer.Option(False, "--no-daemon", help=NO_DAEMON_HELP),
 ) -> None:
     """Show the running nodes and the topics between them, like rqt_graph.
 

@@ -89,11 +89,12 @@ def topic_find(
     with open_view("topic_find", no_daemon) as graph:
         topics = graph.settle().topics
     found = sorted(t for t, types in topics.items() if wanted in (ros1_name(x) for x in types))
-    if not found and wanted not in installed_interfaces()["msg"]:
-        from catkinpy.ros.graph import not_found
+    if not found:
+        installed = installed_interfaces()["msg"]
+        if wanted not in installed:
+            from catkinpy.ros.graph import not_found
 
-        raise not_found("message type", wanted, installed_interfaces()["msg"],
-                        "list the types: catkinpy msg list")
+            raise not_found("message type", wanted, installed, "list the types: catkinpy msg list")
     for topic in found:
         print(topic)
     exit_now()

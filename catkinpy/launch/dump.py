@@ -7,10 +7,11 @@ from collections.abc import Mapping
 
 import yaml
 
-from catkinpy.launch.log_files import RunFiles, log_base, process_name
+from catkinpy.launch.log_files import RunFiles, process_name
 from catkinpy.launch.plan import LaunchPlan
 from catkinpy.launch.ros2_args import shell_join, shell_quote
 from catkinpy.launch.spawn import PackageFinder, launch_argv, program_argv
+from catkinpy.ros.ros_paths import log_base
 
 RUN_ID = "<run_id>"  # in a params file's path: a run's id is only known when it starts
 

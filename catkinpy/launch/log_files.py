@@ -18,25 +18,12 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from catkinpy.launch.plan import Node
+from catkinpy.ros.ros_paths import log_base
 
 
 def new_run_id() -> str:
     """A run id like roslaunch's: a random UUID."""
     return str(uuid.uuid1())
-
-
-def ros_home(env: Mapping[str, str]) -> Path:
-    """`$ROS_HOME`, else `~/.ros` (HOME taken from `env`)."""
-    if env.get("ROS_HOME"):
-        return Path(env["ROS_HOME"])
-    home = env.get("HOME") or os.path.expanduser("~")
-    return Path(home) / ".ros"
-
-
-def log_base(env: Mapping[str, str]) -> Path:
-    if env.get("ROS_LOG_DIR"):
-        return Path(env["ROS_LOG_DIR"])
-    return ros_home(env) / "log"
 
 
 def process_name(node: Node, counter: int) -> str:

@@ -32,9 +32,10 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import IO
 
-from catkinpy.launch.log_files import RunFiles, ros_home
+from catkinpy.launch.log_files import RunFiles
 from catkinpy.launch.plan import LaunchPlan, Node
 from catkinpy.launch.ros2_args import ros2_arguments
+from catkinpy.ros.ros_paths import ros_home
 from catkinpy.workspace.model import Package
 
 PR_SET_PDEATHSIG = 1

@@ -89,9 +89,7 @@ def running_addresses() -> list[str]:
 def log_path(env: Mapping[str, str]) -> Path:
     """Where the daemon writes what goes wrong: the ROS log folder
     ($ROS_LOG_DIR, else $ROS_HOME/log, else ~/.ros/log)."""
-    if env.get("ROS_LOG_DIR"):
-        base = Path(env["ROS_LOG_DIR"])
-    else:
-        base = Path(env.get("ROS_HOME") or Path.home() / ".ros") / "log"
+    from catkinpy.ros.ros_paths import log_base
+
     domain = (env.get("ROS_DOMAIN_ID") or "0").strip()
-    return base / f"catkinpy_graph_daemon-{domain}.log"
+    return log_base(env) / f"catkinpy_graph_daemon-{domain}.log"

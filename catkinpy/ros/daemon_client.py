@@ -17,7 +17,6 @@ import json
 import os
 import signal
 import socket
-import struct
 import subprocess
 import sys
 import time
@@ -25,6 +24,7 @@ from pathlib import Path
 from typing import Any
 
 from catkinpy.ros.daemon_address import daemon_address, daemon_disabled, log_path
+from catkinpy.ros.procfs import alive, peer_credentials
 
 # Stays this long after its last request (ros2cli's daemon: 2 h)...
 IDLE_TIMEOUT = 3600.0
@@ -51,11 +51,10 @@ def _connect(address: str, timeout: float) -> tuple[socket.socket, int]:
     sock.settimeout(timeout)
     try:
         sock.connect("\0" + address)
-        creds = sock.getsockopt(socket.SOL_SOCKET, socket.SO_PEERCRED, struct.calcsize("3i"))
+        pid, uid = peer_credentials(sock)
     except OSError as error:
         sock.close()
         raise DaemonGone(str(error)) from error
-    pid, uid, _ = struct.unpack("3i", creds)
     if uid != os.getuid():
         sock.close()
         raise DaemonGone(f"the address {address} is held by another user's process")
@@ -208,21 +207,13 @@ def stop_daemon(address: str, timeout: float = 5.0) -> int | None:
         if is_daemon_process(pid):
             os.kill(pid, signal.SIGTERM)
     end = time.monotonic() + timeout
-    while _running(pid):
+    while alive(pid):
         if time.monotonic() > end:
             if is_daemon_process(pid):
                 os.kill(pid, signal.SIGKILL)
             break
         time.sleep(0.01)
     return pid
-
-
-def _running(pid: int) -> bool:
-    try:
-        stat = Path(f"/proc/{pid}/stat").read_bytes()
-    except OSError:
-        return False
-    return stat.rsplit(b")", 1)[-1].split()[:1] not in ([b"Z"], [b"X"])
 
 
 def _max_fd() -> int:

@@ -23,7 +23,6 @@ import json
 import os
 import signal
 import socket
-import struct
 import sys
 import threading
 import time
@@ -33,6 +32,7 @@ from typing import TYPE_CHECKING, Any
 from catkinpy.ros.daemon_address import PROTOCOL
 from catkinpy.ros.daemon_client import ALONE_TIMEOUT, IDLE_TIMEOUT
 from catkinpy.ros.graph import DISCOVERY_TOPIC
+from catkinpy.ros.procfs import peer_credentials
 
 if TYPE_CHECKING:
     from catkinpy.ros.graph import Graph
@@ -85,11 +85,6 @@ def _redirect_output(log: str | None) -> None:
     os.dup2(target, 2)
     for fd in {null, target}:
         os.close(fd)
-
-
-def _peer_uid(conn: socket.socket) -> int:
-    creds = conn.getsockopt(socket.SOL_SOCKET, socket.SO_PEERCRED, struct.calcsize("3i"))
-    return int(struct.unpack("3i", creds)[1])
 
 
 class Daemon:
@@ -168,7 +163,7 @@ class Daemon:
         with conn:
             conn.settimeout(1.0)  # a client that sends nothing must not hold on
             try:
-                if _peer_uid(conn) != os.getuid():
+                if peer_credentials(conn)[1] != os.getuid():
                     return
                 data = b""
                 while not data.endswith(b"\n") and len(data) < 1 << 16:

@@ -28,6 +28,7 @@ from catkinpy.errors import RosError
 from catkinpy.ros.graph import Graph, not_found, resolve_name
 from catkinpy.ros.participants import pid_bits
 from catkinpy.ros.process import BOOTSTRAP_VAR
+from catkinpy.ros.procfs import alive
 
 PROC = Path("/proc")
 INT_WAIT = 2.0
@@ -144,15 +145,6 @@ def _pid_max() -> int:
         return int(raw.decode()) if raw else 1 << 22
     except ValueError:
         return 1 << 22
-
-
-def alive(pid: int) -> bool:
-    """Running (a zombie waiting for its parent counts as ended)."""
-    stat = _read(PROC / str(pid) / "stat")
-    if stat is None:
-        return False
-    state = stat.rsplit(b")", 1)[-1].split()[:1]
-    return state not in ([b"Z"], [b"X"])
 
 
 class NodeKiller:

@@ -16,6 +16,7 @@ import pytest
 
 from catkinpy.ros.daemon_address import daemon_address, running_addresses
 from catkinpy.ros.daemon_client import daemon_status
+from catkinpy.ros.procfs import alive
 from tests.support.daemons import domain_daemons
 from tests.support.graph import GraphProbe
 from tests.support.inspect_graph import catkinpy, start_server, start_talker, wait_in_graph
@@ -23,14 +24,6 @@ from tests.support.procs import ProcessGroup, wait_for
 from tests.support.ros_domain import next_domain_id
 
 pytestmark = [pytest.mark.ros, pytest.mark.timeout(120)]
-
-
-def _alive(pid: int) -> bool:
-    try:
-        stat = open(f"/proc/{pid}/stat", "rb").read()
-    except OSError:
-        return False
-    return stat.rsplit(b")", 1)[-1].split()[:1] not in ([b"Z"], [b"X"])
 
 
 def _status_pid(env: dict[str, str]) -> int | None:
@@ -70,7 +63,7 @@ def test_first_list_starts_the_daemon_and_later_ones_ask_it(
     assert first.code == 0, first.err
     assert "/talker" in first.out.split()
     pid = _status_pid(ros_env)
-    assert pid is not None and _alive(pid)
+    assert pid is not None and alive(pid)
     # Hidden from listings, like ros2cli's daemon node.
     assert not any("daemon" in line for line in first.out.splitlines())
 
@@ -83,7 +76,7 @@ def test_first_list_starts_the_daemon_and_later_ones_ask_it(
 
     stopped = catkinpy(ros_env, "daemon", "stop")
     assert stopped.out == "The daemon has been stopped\n"
-    wait_for(lambda: not _alive(pid), 5, what="the daemon process to end")
+    wait_for(lambda: not alive(pid), 5, what="the daemon process to end")
     assert catkinpy(ros_env, "daemon", "stop").out == "The daemon is not running\n"
 
 
@@ -130,7 +123,7 @@ def test_a_killed_daemon_is_replaced(
     pid = _status_pid(ros_env)
     assert pid is not None
     os.kill(pid, signal.SIGKILL)
-    wait_for(lambda: not _alive(pid), 5, what="the killed daemon to end")
+    wait_for(lambda: not alive(pid), 5, what="the killed daemon to end")
     # The socket went with the process (abstract namespace): nothing stale to trip on.
     result = catkinpy(ros_env, "node", "list")
     assert result.code == 0, result.err
@@ -174,7 +167,7 @@ def test_the_daemon_ends_after_its_idle_timeout(ros_env: dict[str, str]) -> None
     started = time.monotonic()
     pid, status = _start_daemon(ros_env, "--idle-timeout", "1.5")
     assert status["idle_timeout"] == 1.5
-    wait_for(lambda: not _alive(pid), 15, what="the idle daemon to end")
+    wait_for(lambda: not alive(pid), 15, what="the idle daemon to end")
     assert time.monotonic() - started >= 1.5
     assert address not in running_addresses()
 
@@ -192,9 +185,9 @@ def test_the_daemon_ends_once_it_is_alone_in_the_graph(
     seen = time.monotonic()
     while time.monotonic() - seen < 3.0:
         assert "/talker" in catkinpy(ros_env, "node", "list").out.split()
-        assert _alive(pid)
+        assert alive(pid)
     talker.stop()
-    wait_for(lambda: not _alive(pid), 20, what="the daemon, alone, to end")
+    wait_for(lambda: not alive(pid), 20, what="the daemon, alone, to end")
     assert address not in running_addresses()
 
 
@@ -234,11 +227,11 @@ def test_a_hung_daemon_is_not_waited_for(
     wait_for(lambda: hung.popen.poll() is not None, 10, what="the hung daemon to be ended")
 
 
-def test_daemons_do_not_keep_each_other_alive(ros_env: dict[str, str]) -> None:
+def test_daemons_do_not_keep_each_otheralive(ros_env: dict[str, str]) -> None:
     # Two daemons of one domain (another setting, same graph): nobody else is there.
     other_env = dict(ros_env, RMW_IMPLEMENTATION="rmw_fastrtps_cpp")
     pids = []
     for env in (ros_env, other_env):
         pids.append(_start_daemon(env, "--alone-timeout", "1")[0])
     assert daemon_address(ros_env) != daemon_address(other_env)
-    wait_for(lambda: not any(_alive(pid) for pid in pids), 20, what="the daemons, alone, to end")
+    wait_for(lambda: not any(alive(pid) for pid in pids), 20, what="the daemons, alone, to end")

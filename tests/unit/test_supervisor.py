@@ -14,7 +14,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from catkinpy.launch.log_files import RunFiles, create_run_files, log_base, ros_home
+from catkinpy.launch.log_files import RunFiles, create_run_files
 from catkinpy.launch.param_files import global_params_file, node_params_file
 from catkinpy.launch.plan import LaunchPlan
 from catkinpy.launch.spawn import PackageFinder, ProcessSpec
@@ -22,6 +22,7 @@ from catkinpy.launch.summary import short_value, summary_text
 from catkinpy.launch.supervised import Supervisor
 from catkinpy.launch.supervisor import Console, SupervisorOptions, run_plan
 from catkinpy.ros.param_server import NODE_FQN, read_params_file
+from catkinpy.ros.ros_paths import log_base, ros_home
 from catkinpy.workspace.model import Package
 from tests.support.trees import cmake_lists, make_tree, package_xml
 
