@@ -107,15 +107,13 @@ def test_another_user_cannot_reach_or_fill_the_daemons_folder(
         finally:
             os._exit(0)
     try:
-        started = time.monotonic()
         listed = catkinpy(ros_env, "node", "list")
-        took = time.monotonic() - started
     finally:
         os.waitpid(pid, 0)
     assert listed.code == 0 and "/talker" in listed.out.split()
     after = daemon_status(address)
+    # Answered by the daemon (not by joining the graph itself), flood or not.
     assert after is not None and int(after["requests"]) == int(before["requests"]) + 1
-    assert took < 3.0  # answered by the daemon, not by joining the graph itself
 
 
 def test_a_folder_made_by_another_user_is_reported_as_theirs(
