@@ -172,6 +172,22 @@ def latency_budget() -> dict[str, float]:
     return {"prepare": prepare, "to C + serialise": serialise, "deserialise + to Python": receive}
 
 
+def _budget_as_a_node() -> dict[str, float]:
+    """latency_budget() in a process with a node's environment (its
+    allocator settings: catkinpy/ros/nodes/environment.py)."""
+    import json
+
+    from catkinpy.ros.nodes.environment import node_environment
+
+    code = ("import json, sys; sys.path.insert(0, sys.argv[1]); "
+            "from benchmarks.bench_waits import latency_budget; "
+            "print(json.dumps(latency_budget()))")  # fmt: skip
+    done = subprocess.run([sys.executable, "-c", code, str(REPO)], env=node_environment(),
+                          capture_output=True, text=True, check=True, timeout=120)  # fmt: skip
+    budget: dict[str, float] = json.loads(done.stdout.strip().splitlines()[-1])
+    return budget
+
+
 def _camera(repeat: int) -> list[Result]:
     from benchmarks.bench_nodes import measure_pipeline, measure_run_to_graph, window_seconds
 
@@ -179,7 +195,7 @@ def _camera(repeat: int) -> list[Result]:
     results = _row("rosrun astra_launch camera -> visible", visible, 0.5, None,
                    "0.71 s (after roscore)")
     pipe = measure_pipeline(window_seconds())
-    budget = latency_budget()
+    budget = _budget_as_a_node()
     rest = pipe["median_ms"] - sum(budget.values())
     parts = ", ".join(f"{name} {ms:.2f} ms" for name, ms in budget.items())
     results += [
