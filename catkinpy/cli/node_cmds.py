@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import typer
 
-from catkinpy.cli.inspect_cmds import NO_DAEMON_HELP, group, talk
+from catkinpy.cli.inspect_cmds import NO_DAEMON_HELP, group, talk, warn
 from catkinpy.cli.node_kill_cmd import node_kill
 from catkinpy.ros.graph.info_text import node_report
 
@@ -23,6 +23,7 @@ def node_list(
     Example: catkinpy node list
     """
     from catkinpy.cli.inspect_cmds import squat_notice
+    from catkinpy.ros.graph.same_names import shared, shared_warning
     from catkinpy.ros.graph.view import open_view
 
     if uris or everything:
@@ -38,6 +39,9 @@ def node_list(
         nodes = graph.settle().nodes
     for name in nodes:
         print(name)
+    repeated = shared(nodes)
+    if repeated:
+        warn(shared_warning(repeated))
 
 
 @app.command("info")
@@ -50,8 +54,10 @@ def node_info(
     Example: catkinpy node info /astra_camera
     """
     from catkinpy.cli.inspect_cmds import squat_notice
+    from catkinpy.ros.graph.name_rules import check_name
     from catkinpy.ros.graph.view import open_view
 
+    check_name(node, "node")
     with open_view("node_info", no_daemon, squat_notice("node info")) as graph:
         fqn = graph.find_node(node)
         report = node_report(graph, fqn)
@@ -69,6 +75,9 @@ def node_ping(
 
     Example: catkinpy node ping -c 3 /astra_camera
     """
+    from catkinpy.ros.graph.name_rules import check_name
+
+    check_name(node, "node")
     talk("node_ping", {"node": node, "count": count}, no_daemon)
 
 

@@ -8,6 +8,7 @@ from typing import Annotated
 import typer
 
 from catkinpy.cli.inspect_cmds import NO_DAEMON_HELP, group, talk
+from catkinpy.ros.verbs.param_jobs import check_param_name
 
 app = group(
     "param",
@@ -49,6 +50,7 @@ def param_get(
 
     Example: catkinpy param get /tutorial_pkg_node/print_brightness
     """
+    check_param_name(name, root=True)
     talk("param_get", {"name": name, "pretty": pretty}, no_daemon)
 
 
@@ -70,6 +72,7 @@ def param_set(
     """
     from catkinpy.errors import UsageError
 
+    check_param_name(name)
     if (value is None) == (text_file is None):
         raise UsageError(
             "give VALUE or -t FILE (one of them)",
@@ -107,17 +110,24 @@ def param_dump(
             hint="name the file with .yaml, the node with a leading /: "
             "catkinpy param dump params.yaml /NODE",
         )
+    from catkinpy.cli.output_files import check_output_path, write_output
+
+    if "" in files:
+        raise UsageError("the FILE name is empty", hint="catkinpy param dump params.yaml /NODE")
+    if files and files[0] != "-":
+        check_output_path(Path(files[0]))
+    if spaces:
+        check_param_name(spaces[0], root=True)
     wanted = {"namespace": spaces[0] if spaces else "/"}
     if not files or files[0] == "-":
         talk("param_dump", wanted, no_daemon)
         return
     from catkinpy.cli.inspect_cmds import TerminalOutput
-    from catkinpy.fsutil import atomic_write
     from catkinpy.ros.verbs.output import CapturedOutput
 
     captured = CapturedOutput(TerminalOutput())
     talk("param_dump", wanted, no_daemon, captured)
-    atomic_write(Path(files[0]), captured.text())
+    write_output(Path(files[0]), captured.text())
 
 
 def _read_text_file(file: Path) -> str:
@@ -191,6 +201,7 @@ def param_delete(
 
     Example: catkinpy param delete /my_node/extra
     """
+    check_param_name(name)
     talk("param_delete", {"name": name}, no_daemon)
 
 

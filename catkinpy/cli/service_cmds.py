@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import typer
 
-from catkinpy.cli.inspect_cmds import NO_DAEMON_HELP, group, talk, warn
+from catkinpy.cli.inspect_cmds import NO_DAEMON_HELP, group, positive, talk, warn
 
 app = group("service", "Inspect and call services, like rosservice.\n\n"
             "Example: catkinpy service call /tutorial_pkg_node/saved_images")
@@ -39,9 +39,11 @@ def service_type(
     Example: catkinpy service type /tutorial_pkg_node/saved_images
     """
     from catkinpy.cli.inspect_cmds import squat_notice
+    from catkinpy.ros.graph.name_rules import check_name
     from catkinpy.ros.graph.view import open_view
     from catkinpy.ros.messages.catalog import ros1_type_name
 
+    check_name(service, "service")
     with open_view("service_type", no_daemon, squat_notice("service type")) as graph:
         _, ros2_type = graph.find_service(service)
     print(ros1_type_name(ros2_type))
@@ -108,10 +110,12 @@ def service_info(
     """
     from catkinpy.cli.inspect_cmds import squat_notice
     from catkinpy.errors import RosError
+    from catkinpy.ros.graph.name_rules import check_name
     from catkinpy.ros.graph.view import open_view
     from catkinpy.ros.messages.catalog import ros1_type_name, service_class
     from catkinpy.ros.messages.convert import fields_of
 
+    check_name(service, "service")
     with open_view("service_info", no_daemon, squat_notice("service info")) as graph:
         name, ros2_type = graph.find_service(service)
         serving = graph.service_nodes(name)
@@ -144,6 +148,10 @@ def service_call(
 
     Example: catkinpy service call /tutorial_pkg_node/saved_images
     """
+    from catkinpy.ros.graph.name_rules import check_name
+
+    check_name(service, "service")
+    positive(timeout, "--timeout", "a number of seconds", "5")
     talk("service_call", {"service": service, "values": list(values or []), "verbose": verbose,
                           "timeout": timeout}, no_daemon)  # fmt: skip
 

@@ -4,7 +4,8 @@ from __future__ import annotations
 
 import typer
 
-from catkinpy.cli.inspect_cmds import NO_DAEMON_HELP, bound, group, talk
+from catkinpy.cli.inspect_cmds import NO_DAEMON_HELP, bound, group, positive, talk
+from catkinpy.errors import UsageError
 
 app = group("topic", "Inspect and use topics, like rostopic.\n\nExample: catkinpy topic list -v")
 
@@ -58,9 +59,11 @@ def topic_type(
     Example: catkinpy topic type /camera/rgb/image_raw
     """
     from catkinpy.cli.inspect_cmds import squat_notice
+    from catkinpy.ros.graph.name_rules import check_name
     from catkinpy.ros.graph.view import open_view
     from catkinpy.ros.messages.catalog import ros1_type_name
 
+    check_name(topic, "topic")
     with open_view("topic_type", no_daemon, squat_notice("topic type")) as graph:
         _, ros2_type = graph.find_topic(topic)
     print(ros1_type_name(ros2_type))
@@ -104,10 +107,15 @@ def topic_info(
 
     Example: catkinpy topic info /camera/rgb/image_raw
     """
+    from collections import Counter
+
     from catkinpy.cli.inspect_cmds import squat_notice
+    from catkinpy.ros.graph.name_rules import check_name
+    from catkinpy.ros.graph.same_names import shared, shared_warning
     from catkinpy.ros.graph.view import open_view
     from catkinpy.ros.messages.catalog import ros1_type_name
 
+    check_name(topic, "topic")
     with open_view("topic_info", no_daemon, squat_notice("topic info")) as graph:
         name, ros2_type = graph.find_topic(topic)
         pubs, subs = graph.topic_endpoints(name)
@@ -124,16 +132,23 @@ def topic_info(
     text = f"Type: {type_name}\n\n"
     for title, nodes in (("Publishers", pubs), ("Subscribers", subs)):
         if nodes:
-            # Each endpoint's own type, when they differ.
+            # Each endpoint's own type, when they differ; a name that stands for
+            # several nodes, once with their count.
+            counts = Counter(nodes)
             lines = [
-                f" * {n} [{', '.join(types.get((n, title), [])) or 'unknown type'}]"
-                if mismatches else f" * {n}"
-                for n in nodes
+                f" * {n}"
+                + (f" [{', '.join(types.get((n, title), [])) or 'unknown type'}]"
+                   if mismatches else "")
+                + (f" ({counts[n]} nodes of this name)" if counts[n] > 1 else "")
+                for n in sorted(counts)
             ]  # fmt: skip
             text += f"{title}: \n" + "".join(line + "\n" for line in lines) + "\n"
         else:
             text += f"{title}: None\n\n"
     text += "".join(m.warning() + "\n" for m in mismatches)
+    repeated = shared(pubs, subs)
+    if repeated:
+        text += shared_warning(repeated) + "\n"
     print(text, end="")
 
 
@@ -154,6 +169,9 @@ def topic_echo(
 
     Example: catkinpy topic echo /camera/rgb/image_raw/height
     """
+    from catkinpy.ros.graph.name_rules import check_name
+
+    check_name(topic, "topic", fields=True)
     talk("topic_echo", {"topic": topic, "count": count, "noarr": noarr,
                         "timeout": bound(timeout)}, no_daemon)  # fmt: skip
 
@@ -169,6 +187,9 @@ def topic_hz(
 
     Example: catkinpy topic hz /camera/rgb/image_raw
     """
+    from catkinpy.ros.graph.name_rules import check_name
+
+    check_name(topic, "topic")
     talk("topic_hz", {"topic": topic, "window": window, "timeout": bound(timeout)}, no_daemon)
 
 
@@ -183,6 +204,9 @@ def topic_bw(
 
     Example: catkinpy topic bw /camera/rgb/image_raw
     """
+    from catkinpy.ros.graph.name_rules import check_name
+
+    check_name(topic, "topic")
     talk("topic_bw", {"topic": topic, "window": window, "timeout": bound(timeout)}, no_daemon)
 
 
@@ -193,7 +217,7 @@ def topic_pub(
     values: list[str] | None = typer.Argument(  # noqa: B008
         None, metavar="YAML...", help="Field values, e.g. 'data: 5'.", show_default=False
     ),
-    rate: float = typer.Option(0.0, "-r", "--rate", help="Publish at HZ until Ctrl-C."),
+    rate: float | None = typer.Option(None, "-r", "--rate", help="Publish at HZ until Ctrl-C."),
     once: bool = typer.Option(False, "-1", "--once", help="Publish once and exit."),
     no_daemon: bool = typer.Option(False, "--no-daemon", help=NO_DAEMON_HELP),
 ) -> None:
@@ -201,6 +225,13 @@ def topic_pub(
 
     Example: catkinpy topic pub -1 /brightness std_msgs/UInt8 'data: 120'
     """
+    from catkinpy.ros.graph.name_rules import check_name
+
+    check_name(topic, "topic")
+    if rate is not None:
+        positive(rate, "-r", "a rate in Hz", "10")
+        if once:
+            raise UsageError("give -r or -1 (--once), not both", hint="catkinpy topic pub --help")
     talk("topic_pub", {"topic": topic, "type": msg_type, "values": list(values or []),
                        "rate": rate, "once": once}, no_daemon)  # fmt: skip
 

@@ -195,7 +195,7 @@ def test_a_daemon_job_loads_only_installed_types(tmp_path: Path) -> None:
             with pytest.raises(catalog.TypeNotInstalled):
                 catalog.message_class("no_such_pkg_msgs/Thing")
         # Outside a daemon's job the lookup is the CLI's usual one.
-        with pytest.raises(errors.RosError, match="not a message type"):
+        with pytest.raises(errors.RosError, match="unknown msg type"):
             catalog.message_class("ckpy_custom_msgs/Thing")
     finally:
         sys.path.remove(str(tmp_path))

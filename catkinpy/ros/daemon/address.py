@@ -12,8 +12,10 @@ naming its owner. Next to each socket, a lock file that the daemon holds
 path outlives a killed daemon.
 
 The socket's name holds the ROS_DOMAIN_ID and a digest of everything that
-changes what discovery finds, of the protocol version and of the code the
-daemon runs (an upgraded catkinpy never asks an old daemon).
+changes what discovery finds (the environment, and the network namespace:
+processes of two namespaces share the folder but not the graph), of the
+protocol version and of the code the daemon runs (an upgraded catkinpy
+never asks an old daemon).
 """
 
 from __future__ import annotations
@@ -85,6 +87,16 @@ def _code_digest() -> str:
     return digest.hexdigest()
 
 
+def network_namespace() -> str:
+    """This process's network namespace (`net:[4026531840]`): the graph a
+    participant discovers is that namespace's, while a socket file is seen
+    from every namespace that shares the filesystem (`ip netns exec`)."""
+    try:
+        return os.readlink("/proc/self/ns/net")
+    except OSError:
+        return ""
+
+
 def _private_base(env: Mapping[str, str]) -> Path | None:
     """$XDG_RUNTIME_DIR when it is ours and closed to others (as the XDG
     spec wants it), else None."""
@@ -153,7 +165,8 @@ def daemon_address(env: Mapping[str, str] | None = None) -> str:
     """The socket path of the daemon for the graph `env` (default:
     os.environ) sees."""
     env = os.environ if env is None else env
-    settings = [PROTOCOL, _code_digest(), *(env.get(var, "") for var in DISCOVERY_VARS)]
+    settings = [PROTOCOL, _code_digest(), network_namespace(),
+                *(env.get(var, "") for var in DISCOVERY_VARS)]  # fmt: skip
     digest = hashlib.sha256(json.dumps(settings).encode()).hexdigest()[:12]
     domain = (env.get("ROS_DOMAIN_ID") or "0").strip()
     return str(runtime_folder(env) / f"{NAME_PREFIX}{domain}-{digest}{SOCKET_SUFFIX}")

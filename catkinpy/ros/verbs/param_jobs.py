@@ -54,6 +54,16 @@ def pretty_text(value: Any, indent: str = "") -> str:
     return "\n".join(lines)
 
 
+def check_param_name(name: str, root: bool = False) -> None:
+    """A RosError for a name no parameter, node or namespace can have
+    (`root`: `/`, every parameter, is a name too)."""
+    from catkinpy.ros.graph.name_rules import check_name
+    from catkinpy.ros.params.names import normalize
+
+    if not (root and name.strip() and normalize(name) == "/"):
+        check_name(name, "parameter", extra=".")
+
+
 def _client(graph: Graph) -> ParamClient:
     from catkinpy.ros.params.client import ParamClient
 
@@ -107,9 +117,12 @@ def prepare_set(args: Mapping[str, Any], _output: Output) -> dict[str, Any]:
         raise RosError(f"cannot set [{name}] to null",
                        hint="give a value; quote an empty string as ''")  # fmt: skip
     try:
-        return flatten(parsed, name)
+        values = flatten(parsed, name)
     except ValueError as error:
         raise RosError(str(error)) from None
+    for full in values:
+        check_param_name(full)
+    return values
 
 
 def run_set_many(graph: Graph, values: dict[str, Any], _output: Output) -> None:
@@ -137,10 +150,17 @@ def prepare_load(args: Mapping[str, Any], _output: Output) -> Any:
         return NOTHING
     if not isinstance(tree, dict) and namespace == "/":
         raise RosError(f"{file} holds a single value, not a mapping of names", hint="give NODE")
+    check_param_name(namespace, root=True)
     try:
-        return flatten(tree, namespace)
+        values = flatten(tree, namespace)
     except ValueError as error:
         raise RosError(f"{file}: {error}") from None
+    for full in values:
+        try:
+            check_param_name(full)
+        except RosError as error:
+            raise RosError(f"{file}: {error.message}", hint="fix the name in the file") from None
+    return values
 
 
 def run_delete(graph: Graph, args: Mapping[str, Any], _output: Output) -> None:

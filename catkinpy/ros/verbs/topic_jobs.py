@@ -57,10 +57,16 @@ def prepare_pub(args: Mapping[str, Any], _output: Output) -> tuple[Mapping[str, 
 
 
 def run_pub(graph: Graph, plan: tuple[Mapping[str, Any], Any], output: Output) -> None:
-    from catkinpy.ros.topics.publish import ONCE_DELAY, publish_at_rate, publish_once
+    from catkinpy.ros.topics.publish import (
+        ONCE_DELAY,
+        check_topic_type,
+        publish_at_rate,
+        publish_once,
+    )
 
     args, msg = plan
     topic, rate = str(args["topic"]), float(args.get("rate") or 0.0)
+    check_topic_type(graph, topic, msg)
     if rate > 0:
         for _ in publish_at_rate(graph, topic, msg, rate):
             pass
