@@ -57,7 +57,7 @@ class Supervisor(Stopping):
             finally:
                 self._kill_leftovers()
                 self.pumps.close_all()
-                self.guard.remove_dead_shm()
+                self.guard.remove_dead_shm_at_end()
                 self.guard.close()
                 self._flush_console()
         return 1 if self.failed else 0

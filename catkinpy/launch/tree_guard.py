@@ -157,6 +157,17 @@ class TreeGuard:
                        f"{removed.segments} segments, {removed.ports} ports "
                        f"({removed.bytes / 1e6:.1f} MB)")  # fmt: skip
 
+    def remove_dead_shm_at_end(self) -> None:
+        """remove_dead_shm once the launch's processes are gone, and again
+        when files of the dead were too young to judge (a node that died
+        within SETTLE of the end: a crash loop stopped by Ctrl-C just after
+        a death), so that the launch leaves none of them behind; waits at
+        most SETTLE, and only then."""
+        self.remove_dead_shm()
+        if self._shm_recheck is not None:
+            time.sleep(max(0.0, self._shm_recheck - time.monotonic()))
+            self.remove_dead_shm()
+
     def close(self) -> None:
         if self.subreaper:
             set_child_subreaper(False)

@@ -85,6 +85,18 @@ def test_topic_verbs_answer_alike(
     wait_for(lambda: talker.output().count("heard 7") >= 2, 10, what="both messages heard")
     bad = both_ways(ros_env, "topic", "pub", "-1", "/listen", "std_msgs/UInt8", "data: 300")
     assert bad.code == 1 and "300" in bad.err
+    # main's checks hold on both paths: the type the topic carries (in the
+    # job, against its graph), the graph name and -r (in the CLI).
+    other_type = both_ways(ros_env, "topic", "pub", "-1", "/listen", "std_msgs/String", "data: x")
+    assert other_type.code == 1 and "carries std_msgs/UInt8, not std_msgs/String" in other_type.err
+    before = _served(ros_env)
+    for args in (["topic", "echo", "/no way"], ["topic", "hz", "/a//b"],
+                 ["topic", "pub", "-r", "0", "/listen", "std_msgs/UInt8", "data: 1"],
+                 ["service", "call", "/x", "--timeout", "0"], ["node", "ping", "/1node"]):
+        served, direct = catkinpy(ros_env, *args), catkinpy(ros_env, *args, "--no-daemon")
+        assert served.code in (1, 2) and "error:" in served.err, served
+        assert (served.code, served.out, served.err) == (direct.code, direct.out, direct.err)
+    assert _served(ros_env) == before  # refused before any job was sent
 
 
 def _streamed(
@@ -219,6 +231,15 @@ def test_param_verbs_answer_alike(
     params.write_text("rate: 5.0\nwidth: 320\n")
     assert both_ways(ros_env, "param", "load", str(params), "/talker").code == 0
     assert both_ways(ros_env, "param", "get", "/talker/width").out == "320\n"
+    # All or nothing, and the names in the file checked, either way.
+    refused = tmp_path / "refused.yaml"
+    refused.write_text("extra_ok: 1\nrate: fast\n")
+    assert both_ways(ros_env, "param", "load", str(refused), "/talker").code == 1
+    assert both_ways(ros_env, "param", "get", "/talker/extra_ok").code == 1
+    bad_names = tmp_path / "bad_names.yaml"
+    bad_names.write_text("bad-name: 1\n")
+    named = both_ways(ros_env, "param", "load", str(bad_names), "/talker")
+    assert named.code == 1 and f"{bad_names}:" in named.err and "fix the name" in named.err
     deleted = both_ways(ros_env, "param", "delete", "/talker/rate")
     assert deleted.code == 1 and "rate" in deleted.err
     env = dict(ros_env, CATKINPY_NO_DAEMON="1")
