@@ -141,11 +141,21 @@ class TreeGuard:
             reap(adopted)
             time.sleep(0.02)
 
-    def remove_dead_shm(self) -> None:
+    def remove_dead_shm(self, final: bool = False) -> None:
         """Remove the Fast DDS files of processes that have ended (the
-        launch's or any of this user's), noting it in the run's log."""
+        launch's or any of this user's), noting it in the run's log. `final`
+        (the launch ends: no later look will come): files too young to judge
+        are waited for, at most SETTLE seconds, and judged once more."""
         if not self.remove_shm:
             return
+        from catkinpy.ros.dds.shm import SETTLE
+
+        self._remove_ownerless()
+        if final and self._shm_recheck is not None:
+            time.sleep(max(0.0, min(SETTLE, self._shm_recheck - time.monotonic())))
+            self._remove_ownerless()
+
+    def _remove_ownerless(self) -> None:
         from catkinpy.ros.dds.shm import SETTLE, remove_ownerless
 
         removed = remove_ownerless()
@@ -156,17 +166,6 @@ class TreeGuard:
             self._note(f"[launch] removed the shared memory of ended processes: "
                        f"{removed.segments} segments, {removed.ports} ports "
                        f"({removed.bytes / 1e6:.1f} MB)")  # fmt: skip
-
-    def remove_dead_shm_at_end(self) -> None:
-        """remove_dead_shm once the launch's processes are gone, and again
-        when files of the dead were too young to judge (a node that died
-        within SETTLE of the end: a crash loop stopped by Ctrl-C just after
-        a death), so that the launch leaves none of them behind; waits at
-        most SETTLE, and only then."""
-        self.remove_dead_shm()
-        if self._shm_recheck is not None:
-            time.sleep(max(0.0, self._shm_recheck - time.monotonic()))
-            self.remove_dead_shm()
 
     def close(self) -> None:
         if self.subreaper:
