@@ -157,6 +157,17 @@ def topic_echo(
     topic: str = typer.Argument(..., metavar="TOPIC"),
     count: int = typer.Option(0, "-n", help="Print N messages and exit (default: until Ctrl-C)."),
     noarr: bool = typer.Option(False, "--noarr", help="Show arrays as their type and length."),
+    nostr: bool = typer.Option(False, "--nostr", help="Show strings as their length."),
+    plot: bool = typer.Option(False, "-p", help="CSV rows, rostopic's plot format."),
+    width: int | None = typer.Option(
+        None, "-w", metavar="NUM_WIDTH", help="Fixed width for numbers.", show_default=False
+    ),
+    filter_expr: str | None = typer.Option(
+        None, "--filter", metavar="EXPR", show_default=False,
+        help="Print only messages m for which EXPR is true, e.g. 'm.data > 100'.",
+    ),
+    clear: bool = typer.Option(False, "-c", "--clear", help="Clear the screen before each."),
+    offset: bool = typer.Option(False, "--offset", help="Times as offsets from now."),
     timeout: float = typer.Option(10.0, "--timeout", help=TIMEOUT_HELP),
     no_daemon: bool = typer.Option(False, "--no-daemon", help=NO_DAEMON_HELP),
 ) -> None:
@@ -168,29 +179,56 @@ def topic_echo(
     Example: catkinpy topic echo -n 1 /tutorial_pkg_node/brightness
 
     Example: catkinpy topic echo /camera/rgb/image_raw/height
+
+    Example: catkinpy topic echo -p --filter 'm.data > 100' /tutorial_pkg_node/brightness
     """
     from catkinpy.ros.graph.name_rules import check_name
+    from catkinpy.ros.topics.message_filter import MessageFilter
 
     check_name(topic, "topic", fields=True)
-    talk("topic_echo", {"topic": topic, "count": count, "noarr": noarr,
-                        "timeout": bound(timeout)}, no_daemon)  # fmt: skip
+    if width is not None and width < 2:
+        raise UsageError("fixed width for numeric values (-w) must be at least 2",
+                         hint="e.g. catkinpy topic echo -w 6 " + topic)  # fmt: skip
+    if filter_expr is not None:
+        MessageFilter(filter_expr, topic)  # a bad expression is refused before joining
+    talk("topic_echo", {"topic": topic, "count": count, "noarr": noarr, "nostr": nostr,
+                        "plot": plot, "width": width, "filter": filter_expr, "clear": clear,
+                        "offset": offset, "timeout": bound(timeout)}, no_daemon)  # fmt: skip
 
 
 @app.command("hz")
 def topic_hz(
     topic: str = typer.Argument(..., metavar="TOPIC"),
     window: int = typer.Option(-1, "-w", "--window", help="Messages to average over."),
+    filter_expr: str | None = typer.Option(
+        None, "--filter", metavar="EXPR", show_default=False,
+        help="Count only messages m for which EXPR is true, e.g. 'm.data > 100'.",
+    ),
+    wall_time: bool = typer.Option(
+        False, "--wall-time", help="Time messages by the wall clock as they are handled."
+    ),
     timeout: float = typer.Option(10.0, "--timeout", help="Seconds to wait for a publisher."),
     no_daemon: bool = typer.Option(False, "--no-daemon", help=NO_DAEMON_HELP),
 ) -> None:
     """Print a topic's publishing rate every second.
 
+    Messages are timed by when the middleware received them; --wall-time
+    (rostopic's, for a simulation whose /clock stands still) times them by
+    the wall clock as catkinpy handles them. catkinpy never follows /clock,
+    so both are wall-clock rates.
+
     Example: catkinpy topic hz /camera/rgb/image_raw
+
+    Example: catkinpy topic hz --filter 'm.data % 2 == 0' /counter
     """
     from catkinpy.ros.graph.name_rules import check_name
+    from catkinpy.ros.topics.message_filter import MessageFilter
 
     check_name(topic, "topic")
-    talk("topic_hz", {"topic": topic, "window": window, "timeout": bound(timeout)}, no_daemon)
+    if filter_expr is not None:
+        MessageFilter(filter_expr, topic)  # a bad expression is refused before joining
+    talk("topic_hz", {"topic": topic, "window": window, "filter": filter_expr,
+                      "wall_time": wall_time, "timeout": bound(timeout)}, no_daemon)  # fmt: skip
 
 
 @app.command("bw")

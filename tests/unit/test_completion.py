@@ -56,7 +56,11 @@ def test_commands_subcommands_and_options_come_from_the_cli() -> None:
     assert candidates(["rosnode", ""], 1, TREE) == ["cleanup", "info", "kill", "list", "ping"]
     assert candidates(["catkinpy", "-"], 1, TREE) == ["--debug", "--help", "--version", "-h"]
     assert candidates(["catkinpy", "topic", "echo", "--"], 3, TREE) == [
-        "--help", "--no-daemon", "--noarr", "--timeout",
+        "--clear", "--filter", "--help", "--no-daemon", "--noarr", "--nostr", "--offset",
+        "--timeout",
+    ]  # fmt: skip
+    assert candidates(["catkinpy", "topic", "hz", "--"], 3, TREE) == [
+        "--filter", "--help", "--no-daemon", "--timeout", "--wall-time", "--window",
     ]  # fmt: skip
     assert "--rosdistro" not in candidates(["catkinpy", "create_pkg", "-"], 2, TREE)  # hidden
     assert candidates(["catkinpy", "make", ""], 2, TREE) == []  # a command: no subcommands

@@ -15,7 +15,7 @@ from __future__ import annotations
 import re
 from collections.abc import Iterable
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from catkinpy.errors import RosError
 from catkinpy.ros.messages.convert import (
@@ -27,6 +27,9 @@ from catkinpy.ros.messages.convert import (
     type_text,
 )
 from catkinpy.suggest import close_matches, did_you_mean
+
+if TYPE_CHECKING:
+    from catkinpy.ros.messages.text import TextStyle
 
 # One selector: a field name with an optional [index] or [start:stop:step].
 _SELECTOR = re.compile(r"([A-Za-z_]\w*)(?:\[([^\[\]]*)\])?")
@@ -216,25 +219,27 @@ def _select(value: Any, selection: Selection, start: int) -> Any:
     return value
 
 
-def selection_text(value: Any, selection: Selection, *, noarr: bool = False) -> str:
+def selection_text(
+    value: Any, selection: Selection, *, noarr: bool = False, style: TextStyle | None = None
+) -> str:
     """A selected value as `rostopic echo /topic/field` prints it: a scalar
     alone (`480`), a sub-message as its YAML block, an array as today's YAML
     list (or its type and length with `noarr`)."""
-    return _text(value, selection.slot, selection.depth, noarr)
+    return _text(value, selection.slot, selection.depth, style or TextStyle(noarr=noarr))
 
 
-def _text(value: Any, slot: Any, depth: int, noarr: bool) -> str:
+def _text(value: Any, slot: Any, depth: int, style: TextStyle) -> str:
     # message_text's field printer, at the top level (no indent): the same
     # quoting and layout as a whole message's fields.
     from catkinpy.ros.messages.text import field_text
 
     if depth == 0:
-        return field_text(value, slot, "", noarr).removeprefix("\n")
+        return field_text(value, slot, "", style).removeprefix("\n")
     if not value:
         return "[]"
     lines: list[str] = []
     for item in value:
-        first, *rest = _text(item, slot, depth - 1, noarr).split("\n")
+        first, *rest = _text(item, slot, depth - 1, style).split("\n")
         lines.append(f"- {first}")
         lines.extend(f"  {line}" for line in rest)
     return "\n".join(lines)

@@ -1,19 +1,20 @@
 """`topic echo`: messages of a topic as rostopic prints them (YAML documents
 each followed by a `---` line), or one field of them (`/topic/field`, see
-messages/fields.py)."""
+messages/fields.py); with -p as CSV rows (messages/plot.py), --filter
+(message_filter.py), -c, --offset, --nostr, -w as rostopic's echo."""
 
 from __future__ import annotations
 
 import collections
 import time
 from collections.abc import Callable, Iterator
+from dataclasses import dataclass
 from typing import Any
 
 from catkinpy.errors import RosError
 from catkinpy.ros.graph.dump import GraphDump
 from catkinpy.ros.graph.live import Graph, resolve_name
 from catkinpy.ros.messages.catalog import message_class, ros1_type_name
-from catkinpy.ros.messages.convert import format_message
 from catkinpy.ros.messages.fields import (
     longest_topic_prefix,
     resolve_field_path,
@@ -21,6 +22,8 @@ from catkinpy.ros.messages.fields import (
     selection_text,
     topic_prefixes,
 )
+from catkinpy.ros.messages.text import TextStyle, message_text
+from catkinpy.ros.topics.message_filter import MessageFilter
 from catkinpy.ros.topics.subscribe import (
     nothing_published,
     published_in,
@@ -28,6 +31,21 @@ from catkinpy.ros.topics.subscribe import (
     wait_for_publisher,
     wait_or_warn,
 )
+
+CLEAR_SCREEN = "\033[2J\033[;H"  # rostopic's -c prefix
+
+
+@dataclass(frozen=True)
+class EchoOptions:
+    """rostopic echo's options that change what is printed."""
+
+    noarr: bool = False
+    nostr: bool = False
+    plot: bool = False  # -p
+    clear: bool = False  # -c
+    offset: bool = False  # --offset
+    width: int | None = None  # -w
+    filter_expr: str | None = None  # --filter
 
 
 def echo(
@@ -37,14 +55,20 @@ def echo(
     count: int | None = None,
     timeout: float | None = 10.0,
     noarr: bool = False,
+    options: EchoOptions | None = None,
     on_waiting: Callable[[str], None] = lambda text: None,
 ) -> Iterator[str]:
-    """Yield each message of topic `name` as text (without the `---`), at most
-    `count` of them. Waits up to `timeout` seconds for a publisher and for the
-    first message (None: forever); RosError when nothing came. When `name`
-    is no topic but names a field below one (`/camera/rgb/image_raw/height`),
-    yields that field of each message; a field the type lacks is a RosError
-    before subscribing."""
+    """Yield each message of topic `name` as text, at most `count` of them:
+    a YAML document and its `---` line, or with -p a CSV row (the first one
+    after the header line), without the last newline. Waits up to `timeout`
+    seconds for a publisher and for the first message (None: forever);
+    RosError when nothing came. When `name` is no topic but names a field
+    below one (`/camera/rgb/image_raw/height`), yields that field of each
+    message; a field the type lacks is a RosError before subscribing. As in
+    rostopic, --filter sees the whole message (`m`), and messages it drops
+    do not count for -n."""
+    options = options or EchoOptions(noarr=noarr)
+    keep = MessageFilter(options.filter_expr, resolve_name(name)) if options.filter_expr else None
     topic, field_path = split_topic(graph, name, timeout, on_waiting)
     topic, ros2_type = wait_for_publisher(graph, topic, timeout, on_waiting)
     msg_class = message_class(ros2_type)
@@ -66,11 +90,30 @@ def echo(
             graph.spin(0.02)
             continue
         msg = received.popleft()
-        if selection is None:
-            yield format_message(msg, noarr=noarr)
-        else:
-            yield selection_text(select(msg, selection), selection, noarr=noarr)
+        if keep is not None and not keep.passes(msg):
+            continue
+        yield _shown(msg, selection, options, first=shown == 0)
         shown += 1
+
+
+def _shown(msg: Any, selection: Any, options: EchoOptions, *, first: bool) -> str:
+    # rostopic takes its --offset "now" as it prints each message.
+    now_ns = time.time_ns()
+    style = TextStyle(noarr=options.noarr, nostr=options.nostr, width=options.width,
+                      offset_ns=now_ns if options.offset else None)  # fmt: skip
+    value = msg if selection is None else select(msg, selection)
+    if options.plot:
+        from catkinpy.ros.messages import plot
+
+        if selection is None:
+            pairs = list(plot.columns(msg, None, "field", style))
+        else:
+            pairs = plot.selection_columns(value, selection.slot, selection.depth, style)
+        row = plot.row_line(plot.row_time(value, now_ns, style), pairs)
+        return plot.header_line(pairs) + "\n" + row if first else row
+    text = message_text(msg, style=style) if selection is None else selection_text(
+        value, selection, style=style)
+    return (CLEAR_SCREEN if options.clear else "") + text + "\n---"
 
 
 def split_topic(

@@ -13,7 +13,7 @@ from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 from typing import Any
 
-from catkinpy.ros.graph.live import Graph
+from catkinpy.ros.graph.live import Graph, resolve_name
 from catkinpy.ros.messages.catalog import message_class
 from catkinpy.ros.topics.subscribe import subscription_qos, wait_for_publisher
 
@@ -89,16 +89,31 @@ class BwStats:
 
 def _subscribe_raw(
     graph: Graph, name: str, timeout: float | None, on_waiting: Callable[[str], None],
-    callback: Callable[[bytes, float], None],
+    callback: Callable[[bytes, float], None], *, filter_expr: str | None = None,
+    wall_time: bool = False,
 ) -> str:
+    """Subscribe to `name` without deserializing; `callback(data, time)`.
+    With `filter_expr` (--filter), each message is deserialized for the
+    expression and only those it keeps are passed on; with `wall_time`
+    (--wall-time) a message's time is the wall clock when it is handled,
+    as rostopic's time.time(), instead of the middleware's receive stamp."""
+    from catkinpy.ros.topics.message_filter import MessageFilter
+
     topic, ros2_type = wait_for_publisher(graph, name, timeout, on_waiting)
+    msg_class = message_class(ros2_type)
+    keep = MessageFilter(filter_expr, resolve_name(name)) if filter_expr else None
 
     def received(data: bytes, info: Any) -> None:
+        if keep is not None:
+            from rclpy.serialization import deserialize_message
+
+            if not keep.passes(deserialize_message(data, msg_class)):
+                return
         stamp = info.get("received_timestamp") if isinstance(info, dict) else None
-        callback(data, stamp / 1e9 if stamp else time.time())
+        callback(data, stamp / 1e9 if stamp and not wall_time else time.time())
 
     graph.node.create_subscription(
-        message_class(ros2_type), topic, received, subscription_qos(graph, topic, depth=100),
+        msg_class, topic, received, subscription_qos(graph, topic, depth=100),
         raw=True,
     )
     return topic
@@ -119,12 +134,14 @@ def hz(
     graph: Graph, name: str, *, window: int = -1, timeout: float | None = 10.0,
     on_waiting: Callable[[str], None] = lambda text: None,
     on_subscribed: Callable[[str], None] = lambda text: None,
-    stats: HzStats | None = None,
+    stats: HzStats | None = None, filter_expr: str | None = None, wall_time: bool = False,
 ) -> Iterator[str]:
-    """Yield rostopic's rate block every second, forever."""
+    """Yield rostopic's rate block every second, forever; --filter and
+    --wall-time as in _subscribe_raw."""
     stats = stats or HzStats(window if window > 0 else 50000)
     kept = stats
-    topic = _subscribe_raw(graph, name, timeout, on_waiting, lambda _d, t: kept.add(t))
+    topic = _subscribe_raw(graph, name, timeout, on_waiting, lambda _d, t: kept.add(t),
+                           filter_expr=filter_expr, wall_time=wall_time)  # fmt: skip
     on_subscribed(f"subscribed to [{topic}]")
     yield from _reports(graph, stats.report)
 

@@ -15,26 +15,45 @@ def _passed(args: Mapping[str, Any], _output: Output) -> Mapping[str, Any]:
     return args
 
 
-def run_echo(graph: Graph, args: Mapping[str, Any], output: Output) -> None:
-    from catkinpy.ros.topics.echo import echo
+def _check_filter(args: Mapping[str, Any], _output: Output) -> Mapping[str, Any]:
+    """A bad --filter expression is refused before anything joins the graph."""
+    from catkinpy.ros.topics.message_filter import MessageFilter
 
+    if args.get("filter") is not None:
+        MessageFilter(str(args["filter"]), str(args["topic"]))
+    return args
+
+
+def run_echo(graph: Graph, args: Mapping[str, Any], output: Output) -> None:
+    from catkinpy.ros.topics.echo import EchoOptions, echo
+
+    width = args.get("width")
+    options = EchoOptions(
+        noarr=bool(args.get("noarr")), nostr=bool(args.get("nostr")),
+        plot=bool(args.get("plot")), clear=bool(args.get("clear")),
+        offset=bool(args.get("offset")), width=None if width is None else int(width),
+        filter_expr=None if args.get("filter") is None else str(args["filter"]),
+    )  # fmt: skip
     messages = echo(
         graph, str(args["topic"]), count=int(args.get("count") or 0) or None,
-        timeout=args.get("timeout"), noarr=bool(args.get("noarr")),
+        timeout=args.get("timeout"), options=options,
         on_waiting=lambda text: output.err(text + "\n"),
     )  # fmt: skip
     for text in messages:
-        output.out(text + "\n---\n")
+        output.out(text + "\n")
 
 
 def _rates(graph: Graph, args: Mapping[str, Any], output: Output, kind: str) -> None:
     from catkinpy.ros.topics import hz
 
+    extra: dict[str, Any] = {}
+    if kind == "hz":  # --filter and --wall-time are hz's only, as in rostopic
+        extra = {"filter_expr": args.get("filter"), "wall_time": bool(args.get("wall_time"))}
     report = hz.hz if kind == "hz" else hz.bw
     for text in report(
         graph, str(args["topic"]), window=int(args["window"]), timeout=args.get("timeout"),
         on_waiting=lambda text: output.err(text + "\n"),
-        on_subscribed=lambda text: output.out(text + "\n"),
+        on_subscribed=lambda text: output.out(text + "\n"), **extra,
     ):  # fmt: skip
         output.out(text + "\n")
 
@@ -80,8 +99,8 @@ def run_pub(graph: Graph, plan: tuple[Mapping[str, Any], Any], output: Output) -
 
 
 JOBS = {
-    "topic_echo": (_passed, run_echo),
-    "topic_hz": (_passed, run_hz),
+    "topic_echo": (_check_filter, run_echo),
+    "topic_hz": (_check_filter, run_hz),
     "topic_bw": (_passed, run_bw),
     "topic_pub": (prepare_pub, run_pub),
 }
