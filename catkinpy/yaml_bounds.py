@@ -46,8 +46,20 @@ def load_yaml(text: str) -> Any:
     MAX_DEPTH or a number Python will not read; yaml.YAMLError as PyYAML."""
     import yaml
 
+    return _bounded(lambda: yaml.safe_load(text))
+
+
+def load_yaml_documents(text: str) -> list[Any]:
+    """`yaml.safe_load_all(text)` as a list (documents separated by `---`),
+    within the same bounds as load_yaml."""
+    import yaml
+
+    return list(_bounded(lambda: list(yaml.safe_load_all(text))))
+
+
+def _bounded(load: Any) -> Any:
     try:
-        value = yaml.safe_load(text)
+        value = load()
     except RecursionError:
         raise YamlRefused(f"it nests deeper than {MAX_DEPTH} levels") from None
     except ValueError as error:  # int()'s digit limit, a date like 2001-13-45

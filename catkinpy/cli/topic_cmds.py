@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import typer
 
 from catkinpy.cli.inspect_cmds import NO_DAEMON_HELP, bound, group, positive, talk
@@ -257,11 +259,25 @@ def topic_pub(
     ),
     rate: float | None = typer.Option(None, "-r", "--rate", help="Publish at HZ until Ctrl-C."),
     once: bool = typer.Option(False, "-1", "--once", help="Publish once and exit."),
+    file: Path | None = typer.Option(  # noqa: B008
+        None, "-f", "--file", metavar="FILE", show_default=False,
+        help="Messages from a YAML file, --- between them (10 Hz unless -r or -1).",
+    ),
+    substitute: bool = typer.Option(
+        False, "-s", "--substitute-keywords",
+        help="With -r, stamp each message anew: 'now' (a time), 'auto' (a header).",
+    ),
+    verbose: bool = typer.Option(False, "-v", "--verbose", help="Print each message sent."),
     no_daemon: bool = typer.Option(False, "--no-daemon", help=NO_DAEMON_HELP),
 ) -> None:
     """Publish a message given as YAML: latched until Ctrl-C, once (-1), or at a rate (-r).
 
+    A time field given as 'now' and a header given as 'auto' are stamped
+    with the time the message is made (each message with -s).
+
     Example: catkinpy topic pub -1 /brightness std_msgs/UInt8 'data: 120'
+
+    Example: catkinpy topic pub -r 10 -s /scan_header std_msgs/Header 'stamp: now'
     """
     from catkinpy.ros.graph.name_rules import check_name
 
@@ -270,8 +286,32 @@ def topic_pub(
         positive(rate, "-r", "a rate in Hz", "10")
         if once:
             raise UsageError("give -r or -1 (--once), not both", hint="catkinpy topic pub --help")
+    if file is not None and values:
+        raise UsageError("give YAML values or -f FILE, not both",
+                         hint=f"catkinpy topic pub -f {file} {topic} {msg_type}")  # fmt: skip
+    # The file is the CLI's (the daemon may not see it): its text goes as is.
+    file_text = read_message_file(file) if file is not None else None
     talk("topic_pub", {"topic": topic, "type": msg_type, "values": list(values or []),
-                       "rate": rate, "once": once}, no_daemon)  # fmt: skip
+                       "rate": rate, "once": once, "file": None if file is None else str(file),
+                       "file_text": file_text, "substitute": substitute, "verbose": verbose},
+         no_daemon)  # fmt: skip
+
+
+def read_message_file(file: Path) -> str:
+    """The text of `topic pub -f FILE`: a regular file of at most 16 MB."""
+    from catkinpy.fsutil import ReadRefused, read_bounded
+
+    hint = "give a YAML file of messages, one a document, --- between them"
+    try:
+        data = read_bounded(file, 16 * 2**20)
+    except ReadRefused as refused:
+        raise UsageError(f"cannot read {refused}", hint=hint) from None
+    except OSError as error:
+        raise UsageError(f"cannot read {file}: {error.strerror or error}", hint=hint) from None
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError:
+        raise UsageError(f"{file} is not UTF-8 text", hint=hint) from None
 
 
 def register(root: typer.Typer) -> None:

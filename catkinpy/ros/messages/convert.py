@@ -179,8 +179,11 @@ def field_value(value: Any, slot: Any, path: str) -> Any:
         return _string(value, slot, path)
     if kind == "NamespacedType":
         cls = nested_class(slot)
+        # rostopic pub's keywords: `now` for a time, `auto` for a header (stamped now).
         if value == "now" and namespaced_name(slot) in _TIME_TYPES:
             return _time_now(cls)
+        if value == "auto" and namespaced_name(slot) == "std_msgs/Header":
+            return cls(stamp=_time_now(nested_class(cls.SLOT_TYPES[0])))
         return fill_message(cls, value, path)
     if is_array_slot(slot):
         if isinstance(value, bytes | bytearray):
@@ -287,6 +290,29 @@ def parse_yaml(text: str, what: str = "YAML") -> Any:
             f"malformed {what}{where}: {problem}: {text!r}",
             hint="quote the whole YAML in single quotes, e.g. 'data: 5' or '{a: 1, b: [1, 2]}'",
         ) from None
+
+
+def values_from_documents(text: str, what: str) -> list[Any]:
+    """The messages' values of a YAML file of `---`-separated documents
+    (rostopic pub -f), empty documents left out."""
+    import yaml
+
+    from catkinpy.yaml_bounds import YamlRefused, load_yaml_documents
+
+    try:
+        documents = load_yaml_documents(text)
+    except YamlRefused as refused:
+        raise RosError(f"cannot use {what}: {refused}",
+                       hint="give one message a YAML document, documents separated by ---",
+                       ) from None  # fmt: skip
+    except yaml.YAMLError as error:
+        mark = getattr(error, "problem_mark", None)
+        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
+        problem = getattr(error, "problem", None) or str(error)
+        raise RosError(f"malformed YAML in {what}{where}: {problem}",
+                       hint="one message a YAML document, documents separated by ---",
+                       ) from None  # fmt: skip
+    return [d for d in documents if d is not None]
 
 
 def values_from_args(args: Sequence[str], what: str = "YAML") -> Any:

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import time
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator, Sequence
 from typing import Any
 
 from catkinpy.ros.graph.live import Graph, resolve_name
@@ -65,13 +65,7 @@ def publish_once(graph: Graph, topic: str, msg: Any, *, linger: float = ONCE_DEL
 
     graph.settle()
     publisher = _publisher(graph, topic, msg, latched=True)
-    name = resolve_name(topic)
-
-    def expected() -> int:
-        return sum(1 for i in graph.node.get_subscriptions_info_by_topic(name)
-                   if i.node_name != graph.node.get_name())
-
-    graph.wait_until(lambda: publisher.get_subscription_count() >= max(1, expected()), linger / 3)
+    _wait_for_subscribers(graph, publisher, topic, linger / 3)
     publisher.publish(msg)
     publisher.wait_for_all_acked(Duration(seconds=linger / 3))
     # Latched (transient local): a subscriber that matches in the meantime still gets it.
@@ -79,16 +73,61 @@ def publish_once(graph: Graph, topic: str, msg: Any, *, linger: float = ONCE_DEL
     return int(publisher.get_subscription_count())
 
 
-def publish_at_rate(graph: Graph, topic: str, msg: Any, rate: float) -> Iterator[int]:
+def publish_at_rate(
+    graph: Graph, topic: str, msg: Any, rate: float, *,
+    rebuild: Callable[[], Any] | None = None, on_publish: Callable[[Any], None] | None = None,
+) -> Iterator[int]:
     """Publish `msg` at `rate` Hz until Ctrl-C, yielding the count after each
     message. Deadlines advance by the period (not sleep-after-publish), so
-    the rate does not drift with the time publishing takes."""
+    the rate does not drift with the time publishing takes. `rebuild`
+    (rostopic pub -s) makes each message anew, its `now`/`auto` stamps the
+    time it is sent; `on_publish` (-v) is told each message first."""
     publisher = _publisher(graph, topic, msg, latched=False)
+    yield from _paced(graph, publisher, lambda _sent: rebuild() if rebuild else msg, rate,
+                      on_publish=on_publish)  # fmt: skip
+
+
+def publish_sequence(
+    graph: Graph, topic: str, build: Sequence[Callable[[], Any]], rate: float, *,
+    on_publish: Callable[[Any], None] | None = None,
+) -> None:
+    """rostopic pub -f with several messages: publish each in turn at `rate`
+    Hz, once, each built as it is sent (its `now` the time it goes), after
+    waiting (up to ONCE_DELAY / 3) for the subscribers the graph knows to
+    match; then wait for them to acknowledge the last one."""
+    from rclpy.duration import Duration
+
+    graph.settle()
+    publisher = _publisher(graph, topic, build[0](), latched=False)
+    _wait_for_subscribers(graph, publisher, topic, ONCE_DELAY / 3)
+    for sent in _paced(graph, publisher, lambda n: build[n](), rate, on_publish=on_publish):
+        if sent == len(build):
+            break
+    publisher.wait_for_all_acked(Duration(seconds=ONCE_DELAY / 3))
+
+
+def _wait_for_subscribers(graph: Graph, publisher: Any, topic: str, wait: float) -> None:
+    name = resolve_name(topic)
+
+    def expected() -> int:
+        return sum(1 for i in graph.node.get_subscriptions_info_by_topic(name)
+                   if i.node_name != graph.node.get_name())
+
+    graph.wait_until(lambda: publisher.get_subscription_count() >= max(1, expected()), wait)
+
+
+def _paced(
+    graph: Graph, publisher: Any, message: Callable[[int], Any], rate: float, *,
+    on_publish: Callable[[Any], None] | None,
+) -> Iterator[int]:
     period = 1.0 / rate
     next_time = time.monotonic()
     sent = 0
     while True:
         graph.checkpoint()
+        msg = message(sent)
+        if on_publish is not None:
+            on_publish(msg)
         publisher.publish(msg)
         sent += 1
         yield sent

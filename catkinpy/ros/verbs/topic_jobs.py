@@ -66,36 +66,30 @@ def run_bw(graph: Graph, args: Mapping[str, Any], output: Output) -> None:
     _rates(graph, args, output, "bw")
 
 
-def prepare_pub(args: Mapping[str, Any], _output: Output) -> tuple[Mapping[str, Any], Any]:
-    """The message, built (and checked) before anything joins the graph."""
-    from catkinpy.ros.messages.convert import values_from_args
-    from catkinpy.ros.topics.publish import build_message
+def prepare_pub(args: Mapping[str, Any], _output: Output) -> Any:
+    """The plan (pub_plan.py), every message built and checked before
+    anything joins the graph. A -f file's text comes from the CLI (the
+    daemon may not see the file)."""
+    from catkinpy.ros.messages.convert import values_from_args, values_from_documents
+    from catkinpy.ros.topics.pub_plan import pub_plan
 
-    values = [str(v) for v in args.get("values") or []]
-    return args, build_message(str(args["type"]), values_from_args(values))
-
-
-def run_pub(graph: Graph, plan: tuple[Mapping[str, Any], Any], output: Output) -> None:
-    from catkinpy.ros.topics.publish import (
-        ONCE_DELAY,
-        check_topic_type,
-        publish_at_rate,
-        publish_once,
-    )
-
-    args, msg = plan
-    topic, rate = str(args["topic"]), float(args.get("rate") or 0.0)
-    check_topic_type(graph, topic, msg)
-    if rate > 0:
-        for _ in publish_at_rate(graph, topic, msg, rate):
-            pass
-    elif args.get("once"):
-        output.out(f"publishing and latching message for {ONCE_DELAY} seconds\n")
-        publish_once(graph, topic, msg)
+    if args.get("file_text") is not None:
+        documents = values_from_documents(str(args["file_text"]), str(args.get("file")))
     else:
-        output.out("publishing and latching message. Press ctrl-C to terminate\n")
-        publish_once(graph, topic, msg)
-        graph.wait_until(lambda: False, None)
+        documents = [values_from_args([str(v) for v in args.get("values") or []])]
+    rate = args.get("rate")
+    return pub_plan(
+        str(args["topic"]), str(args["type"]), documents,
+        rate=None if rate is None else float(rate), once=bool(args.get("once")),
+        substitute=bool(args.get("substitute")), verbose=bool(args.get("verbose")),
+        from_file=args.get("file_text") is not None,
+    )  # fmt: skip
+
+
+def run_pub(graph: Graph, plan: Any, output: Output) -> None:
+    from catkinpy.ros.topics.pub_plan import run_pub as publish
+
+    publish(graph, plan, lambda line: output.out(line + "\n"))
 
 
 JOBS = {
