@@ -15,15 +15,23 @@ srv_app = group(
 )
 
 
+RAW_HELP = "The {kind} file as written, comments included."
+
+
 @msg_app.command("show")
-def msg_show(msg_type: str = typer.Argument(..., metavar="TYPE")) -> None:
+def msg_show(
+    msg_type: str = typer.Argument(..., metavar="TYPE"),
+    raw: bool = typer.Option(False, "-r", "--raw", help=RAW_HELP.format(kind=".msg")),
+) -> None:
     """Print the fields of a message type, nested types expanded.
 
     Example: catkinpy msg show sensor_msgs/Image
-    """
-    from catkinpy.ros.messages.catalog import show_message
 
-    print(show_message(msg_type))
+    Example: catkinpy msg show -r std_msgs/Header
+    """
+    from catkinpy.ros.messages.catalog import raw_definition, show_message
+
+    print(raw_definition(msg_type, "msg") if raw else show_message(msg_type))
 
 
 @msg_app.command("list")
@@ -38,14 +46,17 @@ def msg_list() -> None:
 
 
 @srv_app.command("show")
-def srv_show(srv_type: str = typer.Argument(..., metavar="TYPE")) -> None:
+def srv_show(
+    srv_type: str = typer.Argument(..., metavar="TYPE"),
+    raw: bool = typer.Option(False, "-r", "--raw", help=RAW_HELP.format(kind=".srv")),
+) -> None:
     """Print the request and response fields of a service type.
 
     Example: catkinpy srv show std_srvs/Trigger
     """
-    from catkinpy.ros.messages.catalog import show_service
+    from catkinpy.ros.messages.catalog import raw_definition, show_service
 
-    print(show_service(srv_type))
+    print(raw_definition(srv_type, "srv") if raw else show_service(srv_type))
 
 
 @srv_app.command("list")

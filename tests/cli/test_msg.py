@@ -91,3 +91,23 @@ def test_verb_help_imports_no_rclpy() -> None:
     )
     subprocess.run([sys.executable, "-c", code], check=True, capture_output=True)
     # How fast each verb's --help is: benchmarks/bench_help.py.
+
+
+def test_show_raw_prints_the_installed_file(capsys: pytest.CaptureFixture[str]) -> None:
+    from catkinpy.ros.messages.catalog import interface_prefixes
+
+    def installed(package: str, kind: str, name: str) -> str:
+        for prefix in interface_prefixes():
+            path = prefix / "share" / package / kind / f"{name}.{kind}"
+            if path.is_file():
+                return path.read_text(encoding="utf-8")
+        raise AssertionError(f"no {package}/{name}.{kind} installed")
+
+    # rosmsg's print(spec.text): the file as written, comments included, and a newline.
+    header = installed("std_msgs", "msg", "Header")
+    assert header.startswith("# ")
+    assert run_here(capsys, "msg", "show", "-r", "std_msgs/Header") == (0, header + "\n", "")
+    trigger = installed("std_srvs", "srv", "Trigger")
+    assert run_here(capsys, "srv", "show", "--raw", "std_srvs/Trigger") == (0, trigger + "\n", "")
+    code, _, err = run_here(capsys, "msg", "show", "-r", "std_msgs/Nope")
+    assert code == 1 and "unknown msg type 'std_msgs/Nope'" in err

@@ -248,6 +248,17 @@ def show_message(name: str) -> str:
     return definition_text(message_class(name))
 
 
+def raw_definition(name: str, kind: str) -> str:
+    """The installed `.msg`/`.srv` file of a type, comments and blank lines
+    included (`rosmsg show -r`)."""
+    cls = message_class(name) if kind == "msg" else service_class(name).Request
+    path = _definition_file(cls)
+    if path is None:
+        raise RosError(f"no .{kind} file of {name} is installed (it is defined in .idl only)",
+                       hint=f"its fields: catkinpy {kind} show {name}")  # fmt: skip
+    return path.read_text(encoding="utf-8")
+
+
 def show_service(name: str) -> str:
     cls = service_class(name)
     request = definition_text(cls.Request)
