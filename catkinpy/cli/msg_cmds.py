@@ -3,6 +3,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import typer
 
 from catkinpy.cli.inspect_cmds import group
@@ -22,16 +24,36 @@ RAW_HELP = "The {kind} file as written, comments included."
 def msg_show(
     msg_type: str = typer.Argument(..., metavar="TYPE"),
     raw: bool = typer.Option(False, "-r", "--raw", help=RAW_HELP.format(kind=".msg")),
+    bag: Path | None = typer.Option(  # noqa: B008
+        None, "-b", "--bag", metavar="BAGFILE", show_default=False,
+        help="The type as stored in a bag (.mcap, ROS 1 .bag), not as installed.",
+    ),
 ) -> None:
     """Print the fields of a message type, nested types expanded.
 
     Example: catkinpy msg show sensor_msgs/Image
 
     Example: catkinpy msg show -r std_msgs/Header
+
+    Example: catkinpy msg show -b run.mcap sensor_msgs/Image
     """
+    if bag is not None:
+        print(_bag_definition(bag, msg_type, raw))
+        return
     from catkinpy.ros.messages.catalog import raw_definition, show_message
 
     print(raw_definition(msg_type, "msg") if raw else show_message(msg_type))
+
+
+def _bag_definition(bag: Path, msg_type: str, raw: bool) -> str:
+    from catkinpy.bag.stored_types import short_name, shown_definition, stored_definition
+    from catkinpy.errors import RosError
+
+    text = stored_definition(bag, msg_type)
+    if text is None:
+        raise RosError(f"no topic of {bag} has the type {short_name(msg_type)}",
+                       hint=f"its topics and types: catkinpy bag info {bag}")  # fmt: skip
+    return text if raw else shown_definition(text, msg_type)
 
 
 @msg_app.command("list")

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 
@@ -111,3 +112,25 @@ def test_show_raw_prints_the_installed_file(capsys: pytest.CaptureFixture[str]) 
     assert run_here(capsys, "srv", "show", "--raw", "std_srvs/Trigger") == (0, trigger + "\n", "")
     code, _, err = run_here(capsys, "msg", "show", "-r", "std_msgs/Nope")
     assert code == 1 and "unknown msg type 'std_msgs/Nope'" in err
+
+
+def test_show_a_type_as_a_bag_stored_it(capsys: pytest.CaptureFixture[str],
+                                        tmp_path: Path) -> None:
+    from tests.support.bags import write_bag
+    from tests.support.ros1_bags import write_ros1_bag
+
+    mcap, ros1 = tmp_path / "run.mcap", tmp_path / "old.bag"
+    write_bag(mcap, count=20)
+    write_ros1_bag(ros1, frames=2)
+    _, installed, _ = run_here(capsys, "msg", "show", "sensor_msgs/Image")
+    assert run_here(capsys, "msg", "show", "-b", str(mcap), "sensor_msgs/Image") == (
+        0, installed, "")
+    code, raw, _ = run_here(capsys, "msg", "show", "-r", "-b", str(mcap), "sensor_msgs/msg/Image")
+    assert code == 0 and raw.startswith("# This message contains an uncompressed image\n")
+    assert "\nMSG: std_msgs/Header\n" in raw  # the full text, with the types it uses
+    # A ROS 1 bag keeps ROS 1's Header: seq, and time as a primitive.
+    code, old, _ = run_here(capsys, "msg", "show", "-b", str(ros1), "sensor_msgs/Image")
+    assert code == 0
+    assert old.startswith("std_msgs/Header header\n  uint32 seq\n  time stamp\n"), old
+    code, _, err = run_here(capsys, "msg", "show", "-b", str(ros1), "std_msgs/String")
+    assert code == 1 and f"no topic of {ros1} has the type std_msgs/String" in err
