@@ -19,6 +19,7 @@ app = group(
 
 # `param set /x/offset -5`: a negative number is a value, not an option.
 MAX_LOAD_BYTES = 16 * 1024 * 1024  # a parameter file larger than this is not one
+MAX_BINARY_BYTES = 1024 * 1024  # -b: rclpy sends a byte array as one `bytes` object a byte
 _VALUES = {"ignore_unknown_options": True, "help_option_names": ["-h", "--help"]}
 
 
@@ -64,22 +65,25 @@ def param_set(
         None, "-t", "--textfile", metavar="FILE", help="Set the text of FILE (no VALUE then).",
         show_default=False,
     ),
+    bin_file: Path | None = typer.Option(  # noqa: B008
+        None, "-b", "--binfile", metavar="FILE", show_default=False,
+        help="Set the bytes of FILE, a byte array (no VALUE then).",
+    ),
     no_daemon: bool = typer.Option(False, "--no-daemon", help=NO_DAEMON_HELP),
 ) -> None:
     """Set a parameter of a running node; VALUE is read as YAML (true, 30, 1.5, [1, 2]).
 
     Example: catkinpy param set /tutorial_pkg_node/print_brightness true
     """
-    from catkinpy.errors import UsageError
-
     check_param_name(name)
-    if (value is None) == (text_file is None):
-        raise UsageError(
-            "give VALUE or -t FILE (one of them)",
-            hint="e.g. catkinpy param set /node/rate 30, or -t notes.txt /node/notes",
-        )
-    # The file is the CLI's (the daemon may not see it): its text goes as is.
-    if text_file is not None:
+    _one_source(value, text_file, bin_file)
+    # Files are the CLI's (the daemon may not see them): their text or bytes go as they are.
+    if bin_file is not None:
+        import base64
+
+        data = base64.b64encode(_read_binary_file(bin_file)).decode("ascii")
+        talk("param_set", {"name": name, "binary": data}, no_daemon)
+    elif text_file is not None:
         talk("param_set", {"name": name, "text": _read_text_file(text_file)}, no_daemon)
     else:
         talk("param_set", {"name": name, "value": value}, no_daemon)
@@ -128,6 +132,34 @@ def param_dump(
     captured = CapturedOutput(TerminalOutput())
     talk("param_dump", wanted, no_daemon, captured)
     write_output(Path(files[0]), captured.text())
+
+
+def _one_source(value: str | None, text_file: Path | None, bin_file: Path | None) -> None:
+    from catkinpy.errors import UsageError
+
+    if text_file is not None and bin_file is not None:
+        raise UsageError("give only one of -t FILE or -b FILE",
+                         hint="-t sets a file's text, -b its bytes")  # fmt: skip
+    if (value is None) == (text_file is None and bin_file is None):
+        raise UsageError(
+            "give VALUE, -t FILE or -b FILE (one of them)",
+            hint="e.g. catkinpy param set /node/rate 30, or -t notes.txt /node/notes",
+        )
+
+
+def _read_binary_file(file: Path) -> bytes:
+    """The bytes of `rosparam set -b FILE` (a regular file of at most
+    MAX_BINARY_BYTES: a parameter travels in one message to its node)."""
+    from catkinpy.errors import UsageError
+    from catkinpy.fsutil import ReadRefused, read_bounded
+
+    hint = "give the path of a small file"
+    try:
+        return read_bounded(file, MAX_BINARY_BYTES)
+    except ReadRefused as refused:
+        raise UsageError(f"cannot read {refused}", hint=hint) from None
+    except OSError as error:
+        raise UsageError(f"cannot read {file}: {error.strerror or error}", hint=hint) from None
 
 
 def _read_text_file(file: Path) -> str:

@@ -102,7 +102,7 @@ def test_param_set_from_a_text_file_and_get_pretty(
     )
     assert catkinpy(ros_env, "param", "get", "-p", "/robot/name").out == "rosbot\n"
     both = catkinpy(ros_env, "param", "set", "-t", str(notes), "/robot/notes", "x")
-    assert both.code == 2 and "give VALUE or -t FILE (one of them)" in both.err
+    assert both.code == 2 and "give VALUE, -t FILE or -b FILE (one of them)" in both.err
     missing = catkinpy(ros_env, "param", "set", "-t", str(tmp_path / "none.txt"), "/robot/x")
     assert missing.code == 2 and "cannot read" in missing.err
 
@@ -118,3 +118,24 @@ def test_node_list_uri_flags_explain_there_is_none(
         f"catkinpy node list: error: {shown}: ROS 2 nodes have no URI: they find each other "
         "through DDS discovery, not at an http:// address"
     )
+
+
+@pytest.mark.timeout(120)
+def test_param_set_from_a_binary_file(
+    procs: ProcessGroup, graph: GraphProbe, ros_env: dict[str, str], tmp_path: Path
+) -> None:
+    import yaml
+
+    procs.start([sys.executable, "-m", "catkinpy.ros.params.server"])
+    wait_in_graph(graph, "/catkinpy_param_server")
+    blob = tmp_path / "blob.bin"
+    blob.write_bytes(b"\x00\x01\xff\n")
+    # rosparam set -b: the file's bytes as a binary value; in ROS 2 a byte array.
+    done = catkinpy(ros_env, "param", "set", "-b", str(blob), "/robot/blob")
+    assert (done.code, done.err) == (0, "")
+    got = catkinpy(ros_env, "param", "get", "/robot/blob")
+    assert got.code == 0 and yaml.safe_load(got.out) == [0, 1, 255, 10], got.err
+    both = catkinpy(ros_env, "param", "set", "-b", str(blob), "-t", str(blob), "/robot/blob")
+    assert both.code == 2 and "only one of -t FILE or -b FILE" in both.err, both.err
+    missing = catkinpy(ros_env, "param", "set", "-b", str(tmp_path / "none.bin"), "/robot/x")
+    assert missing.code == 2 and "cannot read" in missing.err

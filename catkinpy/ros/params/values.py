@@ -91,6 +91,21 @@ def _as_doubles(name: str, value: Any, huge: int, wanted: int) -> Any:
     return doubles
 
 
+def byte_array(data: bytes) -> list[bytes]:
+    """rosparam set -b's binary value as ROS 2 holds bytes: a byte array
+    parameter (rclpy's list of one-byte `bytes`)."""
+    return [data[i : i + 1] for i in range(len(data))]
+
+
+def _brief(value: Any) -> str:
+    """repr(value), cut short for a long list (a file's bytes, `param set -b`)."""
+    text = repr(value)
+    if len(text) <= 80:
+        return text
+    count = f" ({len(value)} items)" if isinstance(value, list) else ""
+    return text[:60] + "..." + count
+
+
 def fit_to_declared(name: str, value: Any, descriptor: Any) -> tuple[Any, int]:
     """(value, ParameterType) for setting ROS 1 name `name` to `value`:
     made to fit the declared type where that loses nothing (30 for a double
@@ -103,7 +118,7 @@ def fit_to_declared(name: str, value: Any, descriptor: Any) -> tuple[Any, int]:
     got = value_code(value)
     if got == 0 and not (isinstance(value, list) and not value):
         raise RosError(
-            f"cannot set [{name}] to {value!r}: a parameter holds a bool, integer, "
+            f"cannot set [{name}] to {_brief(value)}: a parameter holds a bool, integer, "
             "double, string or a list of one of them",
             hint="give a YAML scalar or a list of one type, e.g. [1, 2, 3]",
         )
@@ -119,6 +134,6 @@ def fit_to_declared(name: str, value: Any, descriptor: Any) -> tuple[Any, int]:
     label, example = TYPE_NAMES.get(wanted, ("?", ""))
     got_label = _a(type_name(got)) if got else "an empty list"
     raise RosError(
-        f"parameter [{name}] is {_a(label)}; {value!r} is {got_label}",
+        f"parameter [{name}] is {_a(label)}; {_brief(value)} is {got_label}",
         hint=f"give {_a(label)}, e.g. catkinpy param set {name} {example}",
     )

@@ -100,14 +100,21 @@ def run_get(graph: Graph, args: Mapping[str, Any], output: Output) -> None:
 
 def prepare_set(args: Mapping[str, Any], _output: Output) -> dict[str, Any]:
     """{ROS 1 name: value} of `param set NAME VALUE`, VALUE read as YAML
-    (or `-t FILE`: the file's text as a string)."""
+    (or `-t FILE`: the file's text as a string; `-b FILE`: its bytes, sent
+    base64-encoded, as a byte array)."""
     from catkinpy.errors import RosError
     from catkinpy.ros.messages.convert import parse_yaml
     from catkinpy.ros.params.names import flatten
 
     name = str(args["name"])
     parsed: Any
-    if "text" in args:  # `-t FILE`: the file's text, read by the CLI
+    if "binary" in args:  # `-b FILE`: the file's bytes, read by the CLI
+        import base64
+
+        from catkinpy.ros.params.values import byte_array
+
+        parsed = byte_array(base64.b64decode(str(args["binary"])))
+    elif "text" in args:  # `-t FILE`: the file's text, read by the CLI
         parsed = str(args["text"])
     else:
         value = str(args["value"])
