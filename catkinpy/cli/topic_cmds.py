@@ -6,15 +6,7 @@ from pathlib import Path
 
 import typer
 
-from catkinpy.cli.inspect_cmds import (
-    NO_DAEMON_HELP,
-    bound,
-    group,
-    open_graph,
-    positive,
-    stream,
-    warn,
-)
+from catkinpy.cli.inspect_cmds import NO_DAEMON_HELP, bound, group, positive, talk
 from catkinpy.errors import UsageError
 
 app = group("topic", "Inspect and use topics, like rostopic.\n\nExample: catkinpy topic list -v")
@@ -31,10 +23,11 @@ def topic_list(
 
     Example: catkinpy topic list -v
     """
+    from catkinpy.cli.inspect_cmds import squat_notice
     from catkinpy.ros.graph.view import open_view
     from catkinpy.ros.messages.catalog import ros1_type_name
 
-    with open_view("topic_list", no_daemon) as graph:
+    with open_view("topic_list", no_daemon, squat_notice("topic list")) as graph:
         snapshot = graph.settle()
         endpoints = {t: graph.topic_endpoints(t) for t in snapshot.topics} if verbose else {}
     if not verbose:
@@ -67,12 +60,13 @@ def topic_type(
 
     Example: catkinpy topic type /camera/rgb/image_raw
     """
+    from catkinpy.cli.inspect_cmds import squat_notice
     from catkinpy.ros.graph.name_rules import check_name
     from catkinpy.ros.graph.view import open_view
     from catkinpy.ros.messages.catalog import ros1_type_name
 
     check_name(topic, "topic")
-    with open_view("topic_type", no_daemon) as graph:
+    with open_view("topic_type", no_daemon, squat_notice("topic type")) as graph:
         _, ros2_type = graph.find_topic(topic)
     print(ros1_type_name(ros2_type))
 
@@ -90,9 +84,10 @@ def topic_find(
 
     package, name = split_type_name(msg_type, "msg")
     wanted = f"{package}/{name}"
+    from catkinpy.cli.inspect_cmds import squat_notice
     from catkinpy.ros.graph.view import open_view
 
-    with open_view("topic_find", no_daemon) as graph:
+    with open_view("topic_find", no_daemon, squat_notice("topic find")) as graph:
         topics = graph.settle().topics
     found = sorted(t for t, types in topics.items() if wanted in (ros1_type_name(x) for x in types))
     if not found:
@@ -116,13 +111,14 @@ def topic_info(
     """
     from collections import Counter
 
+    from catkinpy.cli.inspect_cmds import squat_notice
     from catkinpy.ros.graph.name_rules import check_name
     from catkinpy.ros.graph.same_names import shared, shared_warning
     from catkinpy.ros.graph.view import open_view
     from catkinpy.ros.messages.catalog import ros1_type_name
 
     check_name(topic, "topic")
-    with open_view("topic_info", no_daemon) as graph:
+    with open_view("topic_info", no_daemon, squat_notice("topic info")) as graph:
         name, ros2_type = graph.find_topic(topic)
         pubs, subs = graph.topic_endpoints(name)
         mismatches = graph.mismatches(name)
@@ -175,6 +171,7 @@ def topic_echo(
     clear: bool = typer.Option(False, "-c", "--clear", help="Clear the screen before each."),
     offset: bool = typer.Option(False, "--offset", help="Times as offsets from now."),
     timeout: float = typer.Option(10.0, "--timeout", help=TIMEOUT_HELP),
+    no_daemon: bool = typer.Option(False, "--no-daemon", help=NO_DAEMON_HELP),
 ) -> None:
     """Print the messages of a topic as YAML documents, or one field of them.
 
@@ -188,7 +185,6 @@ def topic_echo(
     Example: catkinpy topic echo -p --filter 'm.data > 100' /tutorial_pkg_node/brightness
     """
     from catkinpy.ros.graph.name_rules import check_name
-    from catkinpy.ros.topics.echo import EchoOptions, echo
     from catkinpy.ros.topics.message_filter import MessageFilter
 
     check_name(topic, "topic", fields=True)
@@ -197,15 +193,9 @@ def topic_echo(
                          hint="e.g. catkinpy topic echo -w 6 " + topic)  # fmt: skip
     if filter_expr is not None:
         MessageFilter(filter_expr, topic)  # a bad expression is refused before joining
-    options = EchoOptions(noarr=noarr, nostr=nostr, plot=plot, clear=clear, offset=offset,
-                          width=width, filter_expr=filter_expr)  # fmt: skip
-    wait = bound(timeout)
-    with open_graph("topic_echo") as graph:
-        messages = echo(
-            graph, topic, count=count or None, timeout=wait, options=options,
-            on_waiting=warn,
-        )
-        stream(messages)
+    talk("topic_echo", {"topic": topic, "count": count, "noarr": noarr, "nostr": nostr,
+                        "plot": plot, "width": width, "filter": filter_expr, "clear": clear,
+                        "offset": offset, "timeout": bound(timeout)}, no_daemon)  # fmt: skip
 
 
 @app.command("hz")
@@ -220,6 +210,7 @@ def topic_hz(
         False, "--wall-time", help="Time messages by the wall clock as they are handled."
     ),
     timeout: float = typer.Option(10.0, "--timeout", help="Seconds to wait for a publisher."),
+    no_daemon: bool = typer.Option(False, "--no-daemon", help=NO_DAEMON_HELP),
 ) -> None:
     """Print a topic's publishing rate every second.
 
@@ -233,16 +224,13 @@ def topic_hz(
     Example: catkinpy topic hz --filter 'm.data % 2 == 0' /counter
     """
     from catkinpy.ros.graph.name_rules import check_name
-    from catkinpy.ros.topics.hz import hz
     from catkinpy.ros.topics.message_filter import MessageFilter
 
     check_name(topic, "topic")
     if filter_expr is not None:
         MessageFilter(filter_expr, topic)  # a bad expression is refused before joining
-    wait = bound(timeout)
-    with open_graph("topic_hz") as graph:
-        stream(hz(graph, topic, window=window, timeout=wait, on_waiting=warn,
-                  on_subscribed=print, filter_expr=filter_expr, wall_time=wall_time))
+    talk("topic_hz", {"topic": topic, "window": window, "filter": filter_expr,
+                      "wall_time": wall_time, "timeout": bound(timeout)}, no_daemon)  # fmt: skip
 
 
 @app.command("bw")
@@ -250,19 +238,16 @@ def topic_bw(
     topic: str = typer.Argument(..., metavar="TOPIC"),
     window: int = typer.Option(100, "-w", "--window", help="Messages to average over."),
     timeout: float = typer.Option(10.0, "--timeout", help="Seconds to wait for a publisher."),
+    no_daemon: bool = typer.Option(False, "--no-daemon", help=NO_DAEMON_HELP),
 ) -> None:
     """Print the bandwidth a topic uses every second.
 
     Example: catkinpy topic bw /camera/rgb/image_raw
     """
     from catkinpy.ros.graph.name_rules import check_name
-    from catkinpy.ros.topics.hz import bw
 
     check_name(topic, "topic")
-    wait = bound(timeout)
-    with open_graph("topic_bw") as graph:
-        stream(bw(graph, topic, window=window, timeout=wait, on_waiting=warn,
-                  on_subscribed=print))
+    talk("topic_bw", {"topic": topic, "window": window, "timeout": bound(timeout)}, no_daemon)
 
 
 @app.command("pub")
@@ -283,6 +268,7 @@ def topic_pub(
         help="With -r, stamp each message anew: 'now' (a time), 'auto' (a header).",
     ),
     verbose: bool = typer.Option(False, "-v", "--verbose", help="Print each message sent."),
+    no_daemon: bool = typer.Option(False, "--no-daemon", help=NO_DAEMON_HELP),
 ) -> None:
     """Publish a message given as YAML: latched until Ctrl-C, once (-1), or at a rate (-r).
 
@@ -294,8 +280,6 @@ def topic_pub(
     Example: catkinpy topic pub -r 10 -s /scan_header std_msgs/Header 'stamp: now'
     """
     from catkinpy.ros.graph.name_rules import check_name
-    from catkinpy.ros.messages.convert import values_from_args, values_from_documents
-    from catkinpy.ros.topics.pub_plan import pub_plan, run_pub
 
     check_name(topic, "topic")
     if rate is not None:
@@ -305,14 +289,12 @@ def topic_pub(
     if file is not None and values:
         raise UsageError("give YAML values or -f FILE, not both",
                          hint=f"catkinpy topic pub -f {file} {topic} {msg_type}")  # fmt: skip
-    if file is not None:
-        documents = values_from_documents(read_message_file(file), str(file))
-    else:
-        documents = [values_from_args(values or [])]
-    plan = pub_plan(topic, msg_type, documents, rate=rate, once=once, substitute=substitute,
-                    verbose=verbose, from_file=file is not None)  # fmt: skip
-    with open_graph("topic_pub") as graph:
-        run_pub(graph, plan, lambda line: print(line, flush=True))
+    # The file is the CLI's (the daemon may not see it): its text goes as is.
+    file_text = read_message_file(file) if file is not None else None
+    talk("topic_pub", {"topic": topic, "type": msg_type, "values": list(values or []),
+                       "rate": rate, "once": once, "file": None if file is None else str(file),
+                       "file_text": file_text, "substitute": substitute, "verbose": verbose},
+         no_daemon)  # fmt: skip
 
 
 def read_message_file(file: Path) -> str:

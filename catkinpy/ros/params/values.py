@@ -91,6 +91,12 @@ def _as_doubles(name: str, value: Any, huge: int, wanted: int) -> Any:
     return doubles
 
 
+def byte_array(data: bytes) -> list[bytes]:
+    """rosparam set -b's binary value as ROS 2 holds bytes: a byte array
+    parameter (rclpy's list of one-byte `bytes`)."""
+    return [data[i : i + 1] for i in range(len(data))]
+
+
 def _brief(value: Any) -> str:
     """repr(value), cut short for a long list (a file's bytes, `param set -b`)."""
     text = repr(value)

@@ -124,6 +124,7 @@ def _paced(
     next_time = time.monotonic()
     sent = 0
     while True:
+        graph.checkpoint()
         msg = message(sent)
         if on_publish is not None:
             on_publish(msg)
@@ -139,6 +140,7 @@ def _paced(
             if left <= 0:
                 break
             if left > 0.003:
-                graph.executor.spin_once(timeout_sec=left - 0.002)
+                graph.checkpoint()  # a slow rate still notices Ctrl-C and a client gone
+                graph.executor.spin_once(timeout_sec=min(left - 0.002, 0.1))
             else:
                 time.sleep(left)
