@@ -39,7 +39,7 @@ def local_participants(domain_id: int) -> int | None:
     """How many RTPS participants of `domain_id` run on this machine (counted
     by their bound metatraffic unicast ports), or None when unknown."""
     sockets = procfs.udp_sockets()
-    if not sockets:
+    if sockets is None:
         return None
     ports = {port for port, _ in sockets}
     return sum(1 for port in metatraffic_unicast_ports(domain_id) if port in ports)
@@ -62,7 +62,7 @@ def participants_by_domain() -> dict[int, int] | None:
     both are asked for, since the ports of domains above 101 are also
     handed out to any program (Linux's ephemeral range)."""
     sockets = procfs.udp_sockets()
-    if not sockets:
+    if sockets is None:
         return None
     bound = {port for port, _ in sockets}
     counts: dict[int, int] = {}
