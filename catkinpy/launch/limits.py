@@ -1,19 +1,19 @@
 """Bounds on the work and memory one launch load may take, for the whole
 tree of files, not for each piece: a file included twice per level, a
 YAML alias bomb (`b: &b [*a, *a, ...]`) or a nested `$(eval)` list are each
-small as written and huge once unrolled. Imports nothing of catkinpy.
+small as written and huge once unrolled. Imports only value_weight.py of catkinpy.
 
-`value_weight` is a value's size as it would be written out (YAML aliases
-and shared lists counted each time they are used), found in time
-proportional to its distinct parts, so that a bomb is refused before
-anything unrolls it.
+A value's weight (YAML aliases and shared lists counted each time they are
+used) is catkinpy/value_weight.py's.
 """
 
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any
+
+from catkinpy.value_weight import LimitError, value_weight
 
 MAX_FILES = 1000  # launch files read, includes counted each time
 MAX_TAGS = 200_000  # tags handled
@@ -30,62 +30,6 @@ LIMIT_HINT = (
     "the launch tree is far larger than any real one: look for a file that includes "
     "itself through args, a YAML alias that repeats itself, or an unbounded command or file"
 )
-
-
-class LimitError(ValueError):
-    """A bound of LoadBudget or value_weight passed."""
-
-
-@dataclass
-class WeightMemo:
-    """The weights of lists and mappings already weighed, by id: a shared
-    part is walked once. Holds them, so that an id stays theirs."""
-
-    weights: dict[int, tuple[Any, int]] = field(default_factory=dict)
-
-
-def value_weight(value: Any, limit: int, memo: WeightMemo | None = None) -> int:
-    """1 per number, bool, null, list item and mapping entry, plus the length
-    of each string, bytes and key; LimitError as soon as it passes `limit`.
-    `memo`: weights known from earlier calls (never mutate what it holds)."""
-    weights = (memo or WeightMemo()).weights
-
-    def weigh(item: Any) -> int:
-        if isinstance(item, str | bytes):
-            return 1 + len(item)
-        if not isinstance(item, list | tuple | dict):
-            return 1
-        known = weights.get(id(item))
-        if known is not None:
-            return known[1]
-        total = 1
-        if isinstance(item, dict):
-            for key, entry in item.items():
-                total += weigh(key) + weigh(entry)
-                if total > limit:
-                    raise LimitError(_too_large(limit))
-        else:
-            for entry in item:
-                total += weigh(entry)
-                if total > limit:
-                    raise LimitError(_too_large(limit))
-        weights[id(item)] = (item, total)
-        return total
-
-    try:
-        weight = weigh(value)
-    except RecursionError:
-        raise LimitError("value nested too deeply") from None
-    if weight > limit:
-        raise LimitError(_too_large(limit))
-    return weight
-
-
-def _too_large(limit: int) -> str:
-    return (
-        f"value larger than {limit:,} items and characters once unrolled "
-        "(YAML aliases and repeated lists counted each time they are used)"
-    )
 
 
 @dataclass

@@ -33,7 +33,7 @@ from catkinpy.launch.elements import (
     required_attribute,
 )
 from catkinpy.launch.graph_names import canonicalize_name
-from catkinpy.launch.limits import LIMIT_HINT, LimitError, LoadBudget
+from catkinpy.launch.limits import LIMIT_HINT, LoadBudget
 from catkinpy.launch.params import ParamValue, parse_bool_attribute, parse_condition
 from catkinpy.launch.plan import LaunchPlan, Origin, Param
 from catkinpy.launch.scope import Scope
@@ -47,6 +47,7 @@ from catkinpy.launch.substitutions import (
 )
 from catkinpy.launch.tags import default_registry
 from catkinpy.suggest import close_matches
+from catkinpy.value_weight import LimitError
 
 State = TypeVar("State")
 

@@ -12,9 +12,9 @@ from pathlib import Path
 from typing import Any
 
 from catkinpy.errors import CatkinpyError
-from catkinpy.launch.evaluator import EvalError, evaluate
 from catkinpy.launch.graph_names import anonymous_name
 from catkinpy.launch.params import convert_value
+from catkinpy.safe_eval import EvalError, evaluate
 
 COMMANDS = ("find", "env", "optenv", "dirname", "anon", "arg")
 PackageFinder = Callable[[str], Path]

@@ -11,13 +11,13 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from catkinpy.launch.evaluator import EvalError, evaluate
 from catkinpy.launch.substitutions import (
     ArgMissing,
     SubstitutionContext,
     SubstitutionError,
     resolve,
 )
+from catkinpy.safe_eval import EvalError, evaluate
 
 ARGS = {"x": "4", "name": "cam", "flag": "true", "ratio": "0.5"}
 

@@ -7,10 +7,11 @@ from __future__ import annotations
 from catkinpy.launch.context import LoaderContext, TagRegistry
 from catkinpy.launch.elements import Element, element_text, line_of
 from catkinpy.launch.graph_names import canonicalize_name
-from catkinpy.launch.limits import LIMIT_HINT, LimitError
+from catkinpy.launch.limits import LIMIT_HINT
 from catkinpy.launch.param_values import param_value, read_text, rosparam_values
 from catkinpy.launch.plan import Param, RosparamCommand
 from catkinpy.launch.scope import Scope
+from catkinpy.value_weight import LimitError
 
 PARAM_SOURCES = ("value", "textfile", "binfile", "command")
 ROSPARAM_ATTRS = ("command", "ns", "file", "param", "subst_value")

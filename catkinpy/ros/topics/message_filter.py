@@ -3,7 +3,7 @@ expression over `m` (the message) and `topic` (its name), e.g.
 `m.data > 100` or `m.header.frame_id == 'camera'`.
 
 rostopic hands the text to eval(); here it goes through launch's safe
-evaluator (launch/evaluator.py: a whitelist of expression nodes, bounded
+evaluator (catkinpy/safe_eval.py: a whitelist of expression nodes, bounded
 sizes), with two more nodes a filter needs: attribute access on a message
 (its fields only) and indexing or slicing of a field (`m.data[0]`,
 `m.ranges[0:3]`), plus len(). Parsed once, before subscribing.
@@ -15,7 +15,7 @@ import ast
 from typing import Any
 
 from catkinpy.errors import UsageError
-from catkinpy.launch.evaluator import BUILTINS, MAX_TEXT, EvalError, Function, Walker
+from catkinpy.safe_eval import BUILTINS, MAX_TEXT, EvalError, Function, Walker
 
 FUNCTIONS: dict[str, Function] = {**BUILTINS, "len": len, "any": any, "all": all, "sum": sum}
 HINT = "e.g. --filter 'm.data > 100' (m: the message, topic: its name)"

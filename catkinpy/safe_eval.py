@@ -7,7 +7,7 @@ like `<param>` values as roslaunch does), `and`/`or`/`not`, arithmetic,
 comparisons (including `in`), `x if c else y`, and calls of arg(), find(),
 env(), optenv(), anon(), dirname() and a few conversions and math functions.
 Sizes are bounded so that `10**10**10` or `'a' * 10**12` fail fast, and
-every value as a whole (limits.value_weight: `[[[1]*1000]*1000]*1000` is
+every value as a whole (value_weight.py: `[[[1]*1000]*1000]*1000` is
 1000 references to one list, a billion items once written out as text).
 """
 
@@ -19,7 +19,7 @@ import operator
 from collections.abc import Callable, Mapping
 from typing import Any
 
-from catkinpy.launch.limits import LimitError, WeightMemo, value_weight
+from catkinpy.value_weight import LimitError, WeightMemo, value_weight
 
 MAX_TEXT = 4000
 MAX_INT_BITS = 1024
