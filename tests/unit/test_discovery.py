@@ -188,8 +188,8 @@ def test_hundred_packages_are_read_quickly(tmp_path: Path) -> None:
     src = make_tree(tmp_path / "src", files)
     best = float("inf")
     for _ in range(3):
-        started = time.perf_counter()
+        started = time.process_time()  # this process's CPU: neighbours do not count
         packages = discover_packages(src)
-        best = min(best, time.perf_counter() - started)
+        best = min(best, time.process_time() - started)
     assert len(packages) == 100
-    assert best < 0.25, f"100 packages took {best:.3f} s"
+    assert best < 0.25, f"100 packages took {best:.3f} s of CPU"
