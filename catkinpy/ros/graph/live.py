@@ -32,6 +32,7 @@ from typing import Any
 
 from catkinpy.ros.dds.guid import GuidPrefix
 from catkinpy.ros.dds.participants import local_participants, localhost_only
+from catkinpy.ros.graph.completeness import Found, judge
 from catkinpy.ros.graph.ghosts import GhostFilter
 from catkinpy.ros.messages.catalog import ros1_type_name
 
@@ -290,18 +291,13 @@ class Graph:
             self.ended = self._ended_participants(writers)
             writers -= self.ended
         names = len(set(self._node_names()) - self.ghosts.last)
+        readers = {_prefix(i) for i in self._discovery_endpoints(publishers=False)}
+        named = set(self.node_prefixes().values())
+        verdict = judge(Found(writers, readers, expected, localhost_only(), names, named))
         # Known to be incomplete: participants run here that discovery has not
         # found, or found ones have not told their node names yet.
-        self.missing = (expected is not None and len(writers) < expected) or names < len(writers)
-        if expected is not None:
-            # Localhost-only, the counts must be equal (a participant just
-            # ended may still be counted, so the count says nothing yet).
-            if len(writers) < expected or (localhost_only() and len(writers) != expected):
-                return False
-        readers = {_prefix(i) for i in self._discovery_endpoints(publishers=False)}
-        if not writers <= readers:
-            return False
-        return names >= len(writers)
+        self.missing = verdict.missing
+        return verdict.complete
 
     def _discovery_endpoints(self, publishers: bool) -> list[Any]:
         query = (self.node.get_publishers_info_by_topic if publishers
