@@ -13,9 +13,12 @@ No rclpy here: callers pass the message fields.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy
-from PIL import Image
+
+if TYPE_CHECKING:
+    from PIL import Image
 
 # Source encoding → (channels, bytes per channel, channel order as Pillow mode)
 SOURCE_ENCODINGS: dict[str, tuple[int, int, str]] = {
@@ -104,6 +107,8 @@ def _pixel_array(raw: RawImage, channels: int, depth: int, order: str) -> numpy.
 
 
 def _as_image(pixels: numpy.ndarray, order: str) -> Image.Image:
+    from PIL import Image  # at the first save, not in the node's start-up
+
     # Pillow picks the mode from the array: 2-D uint8 → L, uint16 → I;16,
     # 3 channels → RGB, 4 → RGBA.
     if order == "I;16":
@@ -116,6 +121,8 @@ def _as_image(pixels: numpy.ndarray, order: str) -> Image.Image:
 
 
 def _convert(image: Image.Image, mode: str) -> Image.Image:
+    from PIL import Image
+
     if image.mode == mode:
         return image
     if image.mode == "I;16":

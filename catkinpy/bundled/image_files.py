@@ -11,14 +11,20 @@ import io
 import os
 import re
 from pathlib import Path
-
-from PIL import Image as PillowImage
+from typing import TYPE_CHECKING
 
 from catkinpy.fsutil import atomic_write
+
+if TYPE_CHECKING:
+    from PIL import Image as PillowImage
 
 _SPEC = re.compile(r"%(%|[-+ #0]*\d*(?:\.\d+)?[a-zA-Z])")
 EXTENSION = "jpg"  # what %s becomes, as in ROS 1
 JPEG_QUALITY = 95  # OpenCV's default for cv::imwrite
+# The formats of Pillow's own JPEG and PNG plugins, which always write: the
+# node checks its filename_format at start, and asking Pillow loads all of
+# its ~45 plugins (0.1-0.35 s of image_saver's start on the 2-core machine).
+COMMON_FORMATS = {".jpg": "JPEG", ".jpeg": "JPEG", ".png": "PNG"}
 
 
 def format_filename(filename_format: str, count: int) -> str:
@@ -102,6 +108,10 @@ def unused_count(filename_format: str, count: int) -> int:
 def file_format_of(filename: str) -> str:
     """The Pillow format writing `filename` (from its extension)."""
     suffix = Path(filename).suffix.lower()
+    if suffix in COMMON_FORMATS:
+        return COMMON_FORMATS[suffix]
+    from PIL import Image as PillowImage
+
     file_format = PillowImage.registered_extensions().get(suffix)
     if file_format is None or file_format not in PillowImage.SAVE:
         raise ValueError(

@@ -4,6 +4,8 @@ ROS 1 file names."""
 
 from __future__ import annotations
 
+import subprocess
+import sys
 from pathlib import Path
 
 import numpy
@@ -288,3 +290,19 @@ def test_importing_the_pure_helpers_leaves_signals_alone() -> None:
     import catkinpy.bundled.image_files  # noqa: F401
 
     assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+
+
+def test_the_common_formats_are_pillows_own_and_need_no_plugin_loaded() -> None:
+    """image_saver checks its filename_format at start without loading
+    Pillow's plugins (0.1-0.35 s); what it answers is what Pillow says."""
+    code = (
+        "import sys\n"
+        "from catkinpy.bundled.image_files import COMMON_FORMATS, file_format_of\n"
+        "answers = [file_format_of('a' + suffix) for suffix in COMMON_FORMATS]\n"
+        "print('PIL' in sys.modules)\n"
+        "from PIL import Image\n"
+        "print(answers == [Image.registered_extensions()[s] for s in COMMON_FORMATS])\n"
+        "print(all(Image.SAVE.get(f) for f in answers))\n"
+    )
+    ran = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert ran.stdout.split() == ["False", "True", "True"], ran.stderr

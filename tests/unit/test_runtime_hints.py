@@ -156,3 +156,39 @@ def test_a_node_stopped_mid_print_leaves_no_cut_line(tmp_path: Path) -> None:
     done = subprocess.run([sys.executable, script], env=env, capture_output=True, text=True,
                           timeout=30)  # fmt: skip
     assert done.stdout == "True False\nBrightness: 7\n"
+
+
+TYPE_SUPPORT_PROBE = """
+import sys
+from rclpy.type_support import check_for_type_support
+from std_msgs.msg import String
+check_for_type_support(String)  # what a publisher's creation does first
+print("rosidl_parser.parser" in sys.modules)
+import rosidl_generator_py
+from rosidl_generator_py import generate_py
+print(callable(generate_py) and rosidl_generator_py.import_type_support.__name__)
+print("rosidl_parser.parser" in sys.modules)
+try:
+    rosidl_generator_py.no_such_name
+except AttributeError as error:
+    print(error)
+"""
+
+
+def test_a_node_loads_type_support_without_the_code_generator(tmp_path: Path) -> None:
+    """rosidl_generator_py's generator (rosidl_parser, lark) loads only when
+    asked for, not with every message type (40-60 ms of a node's start)."""
+    script = write(tmp_path / "node.py", TYPE_SUPPORT_PROBE)
+    env = with_runtime_hints(node_environment())
+    ran = subprocess.run([sys.executable, script], env=env, capture_output=True, text=True,
+                         timeout=60)  # fmt: skip
+    assert ran.returncode == 0, ran.stderr
+    assert ran.stdout.splitlines() == [
+        "False",
+        "import_type_support",
+        "True",
+        "module 'rosidl_generator_py' has no attribute 'no_such_name'",
+    ]
+    plain = subprocess.run([sys.executable, script], env=node_environment(),
+                           capture_output=True, text=True, timeout=60)  # fmt: skip
+    assert plain.stdout.splitlines()[0] == "True"  # what the hook saves

@@ -12,6 +12,8 @@ imports this module at start-up, before the node's file runs. It then:
   the node is explained (nodes/runtime_hints.py, imported only then),
 - at a clean exit, says so when the file defines main() but never ran it
   (nodes/unstarted.py),
+- lets rclpy load rosidl_generator_py without its code generator (see
+  _TypeSupportOnly),
 - imports the interpreter's own sitecustomize, if it has one.
 It imports nothing but the standard library's os, sys and atexit (already
 loaded by `site`): a node starts as fast as without it.
@@ -22,7 +24,8 @@ from __future__ import annotations
 import atexit
 import os
 import sys
-from types import TracebackType
+from types import ModuleType, TracebackType
+from typing import Any
 
 _HERE = os.path.dirname(os.path.abspath(__file__))
 _previous_hook = sys.excepthook
@@ -96,10 +99,58 @@ def _whole_lines() -> None:
                 pass
 
 
+class _TypeSupportOnly:
+    """A finder for rosidl_generator_py alone. rclpy imports that package at
+    a message class's first use, for its import_type_support(); the
+    package's __init__ also imports its code generator, generate_py
+    (rosidl_parser and lark: 40-60 ms of every node's start alone, 0.1-0.2
+    s when a launch starts three nodes on two cores), which a running node
+    never calls. The package is loaded without it; `generate_py` is
+    imported when something asks for it."""
+
+    def find_spec(self, name: str, path: Any = None, target: Any = None) -> Any:
+        if name != "rosidl_generator_py":
+            return None
+        for finder in sys.meta_path:
+            if finder is self or not hasattr(finder, "find_spec"):
+                continue
+            spec = finder.find_spec(name, path, target)
+            if spec is not None:
+                if spec.loader is not None and spec.submodule_search_locations:
+                    spec.loader = _WithoutGenerator()  # type: ignore[assignment]
+                return spec
+        return None
+
+
+class _WithoutGenerator:
+    def create_module(self, spec: Any) -> None:
+        return None  # the usual module object
+
+    def exec_module(self, module: ModuleType) -> None:
+        # The module is in sys.modules with its __path__: submodules load.
+        from rosidl_generator_py.import_type_support_impl import import_type_support
+
+        module.__dict__.update(
+            import_type_support=import_type_support,
+            __all__=["import_type_support", "generate_py"],
+            __getattr__=_generator_on_demand,
+        )
+
+
+def _generator_on_demand(name: str) -> Any:
+    if name == "generate_py":
+        from rosidl_generator_py.generate_py_impl import generate_py
+
+        return generate_py
+    raise AttributeError(f"module 'rosidl_generator_py' has no attribute {name!r}")
+
+
 _forget_this_folder()
 _whole_lines()
 sys.excepthook = _explain_exception
 atexit.register(_explain_clean_exit)
+if "rosidl_generator_py" not in sys.modules:
+    sys.meta_path.insert(0, _TypeSupportOnly())
 
 
 def _run_the_interpreters_own() -> None:
