@@ -1,11 +1,13 @@
 """`catkinpy launch tutorial_pkg tutorial_2.launch`: time from the command
-to all three nodes (/camera, /tutorial_pkg_node, /image_saver) in the graph,
-and from SIGINT to every process of the launch gone. Targets: < 2 s each.
+until a process already in the graph sees the three nodes (/camera,
+/tutorial_pkg_node, /image_saver), their topics and the saved_images service
+(target: median < 1.5 s; roslaunch took 3.5 s with roscore on this machine),
+and from SIGINT to every process of the launch gone (target: max < 0.5 s).
 
 The workspace is the tutorial's (init_workspace, create_pkg --stage
 service_server, the step 7 launch files, make) in a temporary HOME. The
 graph is watched by an rclpy node in this process, started (and warmed up)
-before each launch. Best of N runs (BENCH_REPEAT, default 3), median noted.
+before the launches. Median and max of BENCH_REPEAT runs (default 20).
 
 Run: `.venv/bin/python -m benchmarks launch`.
 """
@@ -33,6 +35,9 @@ from benchmarks.results import Result, catkinpy_argv, repeat_count, user_environ
 # Benchmarks run one after another, so they can share a domain.
 BENCH_DOMAIN = 101  # as bench_inspect: below the ephemeral port range
 NODES = ("/camera", "/tutorial_pkg_node", "/image_saver")
+TOPICS = {"/camera/rgb/image_raw", "/tutorial_pkg_node/brightness"}
+SERVICE = "/tutorial_pkg_node/saved_images"
+ROS1_LAUNCH = "roslaunch 3.5 s (with roscore)"
 STEPS = REPO / "tutorial_steps"
 TIMEOUT = 30.0
 
@@ -75,6 +80,12 @@ class _Probe:
         self.executor.spin_once(timeout_sec=0.01)
         return {ns.rstrip("/") + "/" + n for n, ns in self.node.get_node_names_and_namespaces()}
 
+    def endpoints(self) -> bool:
+        """The launch's topics and its service are in the graph."""
+        topics = {t for t, _ in self.node.get_topic_names_and_types()}
+        services = {s for s, _ in self.node.get_service_names_and_types()}
+        return TOPICS <= topics and SERVICE in services
+
     def close(self) -> None:
         self.executor.shutdown()
         self.node.destroy_node()  # type: ignore[no-untyped-call]
@@ -110,7 +121,8 @@ def _one_run(ws: Path, env: dict[str, str], probe: _Probe, log: Path) -> tuple[f
             stdout=out, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
         )  # fmt: skip
         try:
-            _until(lambda: set(NODES) <= probe.names(), "the three nodes in the graph")
+            _until(lambda: set(NODES) <= probe.names() and probe.endpoints(),
+                   "the three nodes, their topics and the service in the graph")
             up = time.monotonic() - started
             pids = [int(p) for p in re.findall(rb"started with pid \[(\d+)\]", log.read_bytes())]
             stop = time.monotonic()
@@ -128,7 +140,7 @@ def _one_run(ws: Path, env: dict[str, str], probe: _Probe, log: Path) -> tuple[f
 
 
 def run() -> list[Result]:
-    repeat = repeat_count(3)
+    repeat = repeat_count(20)
     with tempfile.TemporaryDirectory(prefix="bench_launch_") as tmp:
         home = Path(tmp)
         env = user_environment()
@@ -150,8 +162,9 @@ def run() -> list[Result]:
             probe.close()
     ups, downs = [u for u, _ in runs], [d for _, d in runs]
     return [
-        Result("launch tutorial_2: 3 nodes in graph", min(ups), limit=2.0,
-               note=f"median {statistics.median(ups):.2f} s of {repeat}"),
-        Result("launch tutorial_2: SIGINT to all gone", min(downs), limit=2.0,
+        Result("launch tutorial_2: nodes, topics, service seen (median)",
+               statistics.median(ups), limit=1.5,
+               note=f"max {max(ups):.2f} s of {repeat}; ROS 1: {ROS1_LAUNCH}"),
+        Result("launch tutorial_2: SIGINT to all gone (max)", max(downs), limit=0.5,
                note=f"median {statistics.median(downs):.2f} s of {repeat}"),
     ]  # fmt: skip

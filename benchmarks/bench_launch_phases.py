@@ -43,8 +43,6 @@ if str(REPO) not in sys.path:
 from benchmarks.bench_launch import BENCH_DOMAIN, NODES, _Probe, _workspace  # noqa: E402
 from benchmarks.results import catkinpy_argv, repeat_count, user_environment  # noqa: E402
 
-TOPICS = {"/camera/rgb/image_raw", "/tutorial_pkg_node/brightness"}
-SERVICE = "/tutorial_pkg_node/saved_images"
 _BARE_NODE = (
     "import time; t0 = time.time()\n"
     "import rclpy; t1 = time.time()\n"
@@ -136,12 +134,7 @@ def whole_launch(probe: _Probe, ws: Path, env: dict[str, str]) -> dict[str, floa
     try:
         nodes = _until(lambda: set(NODES) <= probe.names())
 
-        def endpoints() -> bool:
-            topics = {t for t, _ in probe.node.get_topic_names_and_types()}
-            services = {s for s, _ in probe.node.get_service_names_and_types()}
-            return TOPICS <= topics and SERVICE in services
-
-        everything = _until(endpoints)
+        everything = _until(probe.endpoints)
     finally:
         _stop(proc)
     spawned = [t for t, line in lines if re.search(r"started with pid \[\d+\]", line)]

@@ -10,7 +10,8 @@
     of the camera (< 10% of one core) and of the final stage's node (from
     /proc/PID/stat utime + stime over the window).
 (c) `catkinpy run astra_launch camera` -> /camera visible in the graph
-    (< 1 s), and SIGINT -> exit (< 1 s).
+    (median < 0.5 s; rosrun took 0.71 s after roscore on this machine), and
+    SIGINT -> exit (max < 0.5 s); BENCH_REPEAT tries (default 20).
 
 Run: `.venv/bin/python -m benchmarks nodes` (or this file). This process
 starts no ROS node: the graph-side measurements run in the child processes of
@@ -221,13 +222,15 @@ def run() -> list[Result]:
         "tutorial node CPU s per s", pipe["node_cpu"],
         note=f"{pipe['node_cpu'] * 100:.1f}% of one core ({STAGES[-1]} stage)",
     ))
-    run_figures = measure_run_to_graph(repeat_count(5))
+    run_figures = measure_run_to_graph(repeat_count(20))
+    visible, exits = run_figures["visible"], run_figures["exit"]
     results.append(Result(
-        "catkinpy run camera -> in graph", statistics.median(run_figures["visible"]), limit=1.0,
-        note=f"max {max(run_figures['visible']):.2f} s of {len(run_figures['visible'])}",
+        "catkinpy run camera -> in graph (median)", statistics.median(visible), limit=0.5,
+        note=f"max {max(visible):.2f} s of {len(visible)}; ROS 1: rosrun 0.71 s (after roscore)",
     ))
     results.append(Result(
-        "SIGINT -> camera exited", max(run_figures["exit"]), limit=1.0, note="the slowest try",
+        "SIGINT -> camera exited (max)", max(exits), limit=0.5,
+        note=f"median {statistics.median(exits):.2f} s of {len(exits)}",
     ))
     return results
 
