@@ -67,8 +67,11 @@ def _output_only(group: list[tuple[int, Check]]) -> bool:
 
 def _run_group(
     session: Session, node: Started, node_name: str, source: Path | None,
-    group: list[tuple[int, Check]],
+    group: list[tuple[int, Check]], name_needed: bool,
 ) -> dict[int, CheckResult]:  # fmt: skip
+    """The results of a run's checks; `name_needed`: a later run takes the
+    node's graph name, so this one is stopped first (else close() ends it
+    with the others, once the results are out)."""
     results: dict[int, CheckResult] = {}
     if _output_only(group):  # not in the graph under node_name: its output is what counts
         found: dict[str, Any] = {"ok": True, "nodes": []}
@@ -94,7 +97,7 @@ def _run_group(
             continue
         results[index] = kind.evaluate(check, ctx)
         told_stop = told_stop or (not results[index].ok and node.exited() is not None)
-    if not _output_only(group):  # the next run takes the node's name: stop this one first
+    if name_needed:
         session.stop(node)
     return results
 
@@ -143,7 +146,11 @@ def _runtime_results(
                 continue
             node = early.get(position) or session.start_node(run[0], run[1], args)
             source = node_source(ws, run[0], run[1])
-            results.update(_run_group(session, node, node_name, source, group))
+            # A stop takes a node a few tenths of a second: only when a run after it needs the name.
+            name_needed = not _output_only(group) and any(
+                later not in early for later in range(position + 1, len(ordered))
+            )
+            results.update(_run_group(session, node, node_name, source, group, name_needed))
         return finish(results)
 
 

@@ -6,14 +6,15 @@ the learner's node through its devel relay, and the rclpy probe
 
 Everything runs on a private ROS_DOMAIN_ID with localhost discovery, each
 process in its own session (started as the launch supervisor starts its
-nodes: SIGKILLed by the kernel if catkinpy dies first), and is stopped on
-exit (SIGINT, SIGTERM, then SIGKILL for the whole process group), whatever
+nodes: SIGKILLed by the kernel if catkinpy dies first), and is killed on
+exit (SIGKILL to its whole process group, see Session.close), whatever
 happened: SIGINT, SIGTERM and SIGHUP (the terminal closed) to catkinpy are a
 KeyboardInterrupt while the session is open, so its exit still runs.
 """
 
 from __future__ import annotations
 
+import contextlib
 import json
 import math
 import random
@@ -256,39 +257,32 @@ class Session:
 
     # -- lifetime ------------------------------------------------------------
     def close(self) -> None:
-        """Stop every process, all at once: each gets SIGINT, those still
-        running after STOP_TIMEOUT SIGTERM, then SIGKILL (a stop each after
-        the other cost as many waits as processes)."""
+        """Stop every process at once, with SIGKILL to each one's group: the
+        check is over and nothing in its private domain needs a goodbye
+        (SIGINT cost each process a few tenths of a second of rclpy
+        shutdown and interpreter exit, which the learner waited for); what
+        the killed participants leave in /dev/shm is removed below."""
         from catkinpy.process_groups import KILL_WAIT, poll_group, signal_group
 
         self._closing = True
         running = [started.popen for started in self.started]
         if self.probe is not None:
-            if poll_group(self.probe) is None and self.probe.stdin is not None:
-                try:
-                    self.probe.stdin.write(b'{"op": "quit"}\n')
-                    self.probe.stdin.close()
-                except OSError:
-                    pass
             running.append(self.probe)
-        stages = ((signal.SIGINT, STOP_TIMEOUT), (signal.SIGTERM, STOP_TIMEOUT),
-                  (signal.SIGKILL, KILL_WAIT))  # fmt: skip
-        for sig, wait in stages:
-            for popen in running:
-                # The probe, asked to quit, gets no SIGINT: it may be leaving already.
-                if popen is not self.probe or sig != signal.SIGINT:
-                    signal_group(popen, sig)
-            deadline = time.monotonic() + wait
-            while running and time.monotonic() < deadline:
-                time.sleep(0.02)
-                running = [popen for popen in running if poll_group(popen) is None]
-            if not running:
-                break
-        if self.probe is not None and self.probe.stdout is not None:
-            self.probe.stdout.close()
+        for popen in running:
+            signal_group(popen, signal.SIGKILL)
+        deadline = time.monotonic() + KILL_WAIT
+        while running and time.monotonic() < deadline:
+            running = [popen for popen in running if poll_group(popen) is None]
+            if running:
+                time.sleep(0.01)
+        if self.probe is not None:
+            for pipe in (self.probe.stdin, self.probe.stdout):
+                if pipe is not None:
+                    with contextlib.suppress(OSError):
+                        pipe.close()
         from catkinpy.ros.dds.shm import remove_ownerless
 
-        remove_ownerless()  # the files of the nodes that needed SIGKILL
+        remove_ownerless()  # the killed nodes' segments and ports
         self._tmp.cleanup()
 
     def _stop_signal(self) -> None:
