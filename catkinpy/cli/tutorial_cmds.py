@@ -12,6 +12,8 @@ import typer
 
 if TYPE_CHECKING:
     from catkinpy.tutorial.apply import FileChange
+    from catkinpy.tutorial.checker import Checker
+    from catkinpy.tutorial.progress import StepProgress
     from catkinpy.tutorial.result import CheckResult
     from catkinpy.tutorial.steps import Step
 
@@ -50,9 +52,12 @@ def _workspace() -> Path:
     return workspace_for(Path.cwd(), os.environ)
 
 
-def _check(step: Step, workspace: Path, show: bool = False) -> list[CheckResult]:
+def _check(
+    step: Step, workspace: Path, show: bool = False, checker: Checker | None = None
+) -> list[CheckResult]:
     """Run the step's checks and remember their results; with `show`,
-    print them as soon as they are known (before the check's processes stop)."""
+    print them as soon as they are known (before the check's processes stop);
+    with `checker`, in the processes it keeps for several steps."""
     from catkinpy.tutorial.checks import run_checks
     from catkinpy.tutorial.progress import store_results
 
@@ -60,7 +65,7 @@ def _check(step: Step, workspace: Path, show: bool = False) -> list[CheckResult]
         _print_results(step, results)
         sys.stdout.flush()
 
-    results = run_checks(step, workspace, on_results=shown if show else None)
+    results = run_checks(step, workspace, on_results=shown if show else None, checker=checker)
     store_results(workspace, step, results)
     return results
 
@@ -86,6 +91,18 @@ def _print_results(step: Step, results: list[CheckResult]) -> None:
         typer.echo(f"Step {step.id} done: all {len(results)} checks pass.")
 
 
+def _listed(step: Step, workspace: Path, check: bool, checker: Checker) -> StepProgress:
+    """What `tutorial list` shows of the step (checked first with `check`
+    when it is not checked since the last change)."""
+    from catkinpy.tutorial.progress import step_progress
+
+    progress = step_progress(workspace, step)
+    if not progress.fresh and check:
+        _check(step, workspace, checker=checker)
+        progress = step_progress(workspace, step)
+    return progress
+
+
 def _how_to_start(step: Step) -> str:
     return (
         f"  read it:         catkinpy tutorial show {step.number}\n"
@@ -102,6 +119,7 @@ def tutorial_list(
 
     Example: catkinpy tutorial list --check
     """
+    from catkinpy.tutorial.checker import Checker
     from catkinpy.tutorial.progress import changed_note, current_step, step_progress
 
     workspace = _workspace()
@@ -109,20 +127,18 @@ def tutorial_list(
     typer.echo(f"Tutorial steps (workspace {workspace}):")
     unchecked = 0
     current = current_step(workspace, steps)
-    for step in steps:
-        progress = step_progress(workspace, step)
-        if not progress.fresh and check:
-            _check(step, workspace)
-            progress = step_progress(workspace, step)
-        if progress.results is None:
-            mark, note = "·", "  (not checked yet)"
-            unchecked += 1
-        elif not progress.fresh:
-            mark, note = "·", "  " + changed_note(progress)
-            unchecked += 1
-        else:
-            mark, note = ("✓", "") if progress.passed else ("✗", "")
-        typer.echo(f"{mark} {step.id:<20} {step.title}{note}")
+    with Checker(workspace) as checker:  # the steps checked share the check's processes
+        for step in steps:
+            progress = _listed(step, workspace, check, checker)
+            if progress.results is None:
+                mark, note = "·", "  (not checked yet)"
+                unchecked += 1
+            elif not progress.fresh:
+                mark, note = "·", "  " + changed_note(progress)
+                unchecked += 1
+            else:
+                mark, note = ("✓", "") if progress.passed else ("✗", "")
+            typer.echo(f"{mark} {step.id:<20} {step.title}{note}")
     if not (current is steps[-1] and step_progress(workspace, current).passed):
         typer.echo(
             f"Current step: {current.id} (`catkinpy tutorial check` checks it, "
@@ -224,17 +240,19 @@ def tutorial_check(
 def _first_open_step(workspace: Path) -> Step | None:
     """The first step whose check does not pass (remembered results first;
     steps not checked since the last change are checked), or None when all pass."""
+    from catkinpy.tutorial.checker import Checker
     from catkinpy.tutorial.progress import step_progress
 
-    for step in _steps():
-        progress = step_progress(workspace, step)
-        results = progress.results if progress.fresh else None
-        if results is None:
-            typer.echo(f"Checking {step.id} ...", nl=False)
-            results = _check(step, workspace)
-            typer.echo(" ✓" if all(result.ok for result in results) else " ✗")
-        if not all(result.ok for result in results):
-            return step
+    with Checker(workspace) as checker:  # the steps checked share the check's processes
+        for step in _steps():
+            progress = step_progress(workspace, step)
+            results = progress.results if progress.fresh else None
+            if results is None:
+                typer.echo(f"Checking {step.id} ...", nl=False)
+                results = _check(step, workspace, checker=checker)
+                typer.echo(" ✓" if all(result.ok for result in results) else " ✗")
+            if not all(result.ok for result in results):
+                return step
     return None
 
 

@@ -238,8 +238,10 @@ def endpoints(ctx: RunContext, key: str, wanted: Callable[[dict[str, list[str]]]
     str, list[str]
 ]:
     """The node's `key` endpoints (publishers, subscriptions, services,
-    clients: name -> types) once `wanted(...)` holds, or as they are after
-    DISCOVERY_LAG seconds."""
+    clients: name -> types) once `wanted(...)` holds, or as they are
+    DISCOVERY_LAG seconds after the node appeared (counted from then, not
+    from this call: a check that comes later need not wait again for
+    endpoints that had all that time to show up)."""
     found: dict[str, list[str]] = {}
 
     def look() -> bool:
@@ -248,7 +250,7 @@ def endpoints(ctx: RunContext, key: str, wanted: Callable[[dict[str, list[str]]]
         found.update(answer.get(key, {}) if answer.get("ok") else {})
         return wanted(found)
 
-    wait_until(look, DISCOVERY_LAG)
+    wait_until(look, ctx.appeared + DISCOVERY_LAG - time.monotonic())  # at least one look
     return found
 
 

@@ -13,7 +13,6 @@ step that cannot be checked at all raises.
 
 from __future__ import annotations
 
-import os
 import time
 from collections.abc import Callable, Mapping
 from pathlib import Path
@@ -25,10 +24,11 @@ from catkinpy.tutorial.check_support import (
     not_checked,
     stopped_result,
 )
+from catkinpy.tutorial.checker import Checker
 from catkinpy.tutorial.kind import RunContext, RuntimeKind, StaticContext, StaticKind
 from catkinpy.tutorial.result import CheckResult
 from catkinpy.tutorial.schema import Check
-from catkinpy.tutorial.session import CAMERA_TOPIC, Session, Started, random_brightness
+from catkinpy.tutorial.session import CAMERA_TOPIC, Session, Started
 from catkinpy.tutorial.steps import Step
 
 DEFAULT_NODE = "/example_node"
@@ -105,8 +105,7 @@ def _run_group(
 def _runtime_results(
     ws: Path,
     checks: list[tuple[int, Check]],
-    env: Mapping[str, str],
-    brightness: int | None,
+    checker: Checker,
     finish: Callable[[dict[int, CheckResult]], list[CheckResult]],
 ) -> list[CheckResult]:
     """`finish(results)` of the runtime checks, called before the processes
@@ -118,40 +117,34 @@ def _runtime_results(
     runs: dict[Run, list[tuple[int, Check]]] = {}
     for index, check in checks:
         runs.setdefault((check.run, check.node_args), []).append((index, check))
-    chosen = random_brightness() if brightness is None else brightness
-    with Session(ws, env, chosen) as session:
-        # Everything starts at once: loading rclpy takes each process a while.
-        session.start_probe()
-        if any(_runtime_kind(c).needs_robot for _, c in checks):
-            session.start_robot()
-        else:
-            session.start_camera()
-        if any(_runtime_kind(c).needs_image_saver for _, c in checks):
-            session.start_image_saver()
-        ordered = list(runs.items())
-        # The first run, and every run that only prints, start now; the
-        # others one after the other (they share the node's graph name).
-        early: dict[int, Started] = {}
-        for position, ((run, args), group) in enumerate(ordered):
-            if position == 0 or _output_only(group):
-                hidden = () if position == 0 else (f"__name:={HIDDEN_RUN}{position}",)
-                early[position] = session.start_node(run[0], run[1], (*args, *hidden))
-        camera = session.ask(
-            "topic", name=CAMERA_TOPIC, type="sensor_msgs/msg/Image", timeout=CAMERA_TIMEOUT
+    robot = any(_runtime_kind(c).needs_robot for _, c in checks)
+    session = checker.session(robot)
+    # Everything starts at once: loading rclpy takes each process a while.
+    session.start_shared(robot, any(_runtime_kind(c).needs_image_saver for _, c in checks))
+    ordered = list(runs.items())
+    # The first run, and every run that only prints, start now; the
+    # others one after the other (they share the node's graph name).
+    early: dict[int, Started] = {}
+    for position, ((run, args), group) in enumerate(ordered):
+        if position == 0 or _output_only(group):
+            hidden = () if position == 0 else (f"__name:={HIDDEN_RUN}{position}",)
+            early[position] = session.start_node(run[0], run[1], (*args, *hidden))
+    camera = session.ask(
+        "topic", name=CAMERA_TOPIC, type="sensor_msgs/msg/Image", timeout=CAMERA_TIMEOUT
+    )
+    for position, ((run, args), group) in enumerate(ordered):
+        if not camera.get("ok"):
+            why = "the simulated camera did not start"
+            results.update({i: not_checked(c, node_name, why) for i, c in group})
+            continue
+        node = early.get(position) or session.start_node(run[0], run[1], args)
+        source = node_source(ws, run[0], run[1])
+        # A stop takes a node a few tenths of a second: only when a run after it needs the name.
+        name_needed = not _output_only(group) and any(
+            later not in early for later in range(position + 1, len(ordered))
         )
-        for position, ((run, args), group) in enumerate(ordered):
-            if not camera.get("ok"):
-                why = "the simulated camera did not start"
-                results.update({i: not_checked(c, node_name, why) for i, c in group})
-                continue
-            node = early.get(position) or session.start_node(run[0], run[1], args)
-            source = node_source(ws, run[0], run[1])
-            # A stop takes a node a few tenths of a second: only when a run after it needs the name.
-            name_needed = not _output_only(group) and any(
-                later not in early for later in range(position + 1, len(ordered))
-            )
-            results.update(_run_group(session, node, node_name, source, group, name_needed))
-        return finish(results)
+        results.update(_run_group(session, node, node_name, source, group, name_needed))
+    return finish(results)
 
 
 def run_checks(
@@ -160,12 +153,16 @@ def run_checks(
     env: Mapping[str, str] | None = None,
     brightness: int | None = None,
     on_results: Callable[[list[CheckResult]], None] | None = None,
+    checker: Checker | None = None,
 ) -> list[CheckResult]:
     """The results of `step`'s checks on `workspace`, in the order of
     step.yaml. `brightness`: the camera's (default: random for each check).
     `on_results(results)` is called as soon as they are known, before the
-    check's processes are stopped."""
-    env = dict(os.environ if env is None else env)
+    check's processes are stopped. With `checker` (several steps in a row)
+    its processes are shared, and `env` and `brightness` are its own."""
+    if checker is None:
+        with Checker(workspace, env, brightness) as own:
+            return run_checks(step, workspace, on_results=on_results, checker=own)
     results: dict[int, CheckResult] = {}
     runtime: list[tuple[int, Check]] = []
     later: list[tuple[int, Check]] = []
@@ -197,7 +194,7 @@ def run_checks(
         return ordered
 
     if runtime and not blocked:
-        return _runtime_results(workspace, runtime, env, brightness, finish)
+        return _runtime_results(workspace, runtime, checker, finish)
     node = next(
         (c.args["name"] for _, c in runtime if _runtime_kind(c).names_the_node), DEFAULT_NODE
     )

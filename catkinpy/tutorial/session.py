@@ -39,6 +39,7 @@ CAMERA_RATE = 100.0  # 100 frames (the node's save period) in about a second
 CAMERA_TOPIC = "/camera/rgb/image_raw"
 SAVE_SERVICE = "/image_saver/save"  # image_saver's, as the tutorial's node calls it
 SAVE_TYPE = "std_srvs/srv/Empty"
+NODE_LABEL = "node_"  # the labels of the learner's node runs: node_3
 STOP_TIMEOUT = 3.0  # seconds after SIGINT, then as long again after SIGTERM
 
 
@@ -183,13 +184,42 @@ class Session:
         relay = self.workspace / "devel" / "lib" / package / executable
         if not relay.is_file():
             raise TutorialError(f"{relay} does not exist", hint="run catkinpy make")
-        return self._start(f"node_{len(self.started)}", [str(relay), *args])
+        return self._start(f"{NODE_LABEL}{len(self.started)}", [str(relay), *args])
 
     def stop(self, started: Started) -> None:
         """Stop the process and whatever it left in its group."""
         from catkinpy.process_groups import stop_group
 
         stop_group(started.popen, STOP_TIMEOUT, STOP_TIMEOUT)
+
+    def start_shared(self, robot: bool, image_saver: bool) -> None:
+        """Start what every run of a step's checks shares and is not running
+        yet: the probe, the camera (or with `robot` the simulated ROSbot),
+        image_saver when wanted."""
+        self.start_probe()
+        running = {started.label for started in self.started if started.exited() is None}
+        if robot and "rosbot_sim" not in running:
+            self.start_robot()
+        if not robot and "camera" not in running:
+            self.start_camera()
+        if image_saver and "image_saver" not in running:
+            self.start_image_saver()
+
+    def next_step(self) -> None:
+        """Make the session fit for another step's checks (checker.py): the
+        learner's node runs stopped, all at once (a run of the next step
+        takes the node's name), nothing found or saved remembered."""
+        from catkinpy.process_groups import signal_group, wait_group
+
+        nodes = [s for s in self.started if s.label.startswith(NODE_LABEL) and s.exited() is None]
+        for started in nodes:
+            signal_group(started.popen, signal.SIGINT)
+        for started in nodes:
+            if wait_group(started.popen, STOP_TIMEOUT) is None:
+                self.stop(started)
+        self.findings.clear()
+        for image in self.image_files():
+            image.unlink(missing_ok=True)
 
     def wait_node(self, name: str, started: Started, timeout: float) -> dict[str, Any]:
         """The probe's answer to wait_node, which ends early when the node's
