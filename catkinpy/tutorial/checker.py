@@ -43,6 +43,11 @@ class Checker:
         self._session, self._robot = session, robot
         return session
 
+    @property
+    def open_session(self) -> Session | None:
+        """The session kept for the next step, if one is open."""
+        return self._session
+
     def close(self) -> None:
         session, self._session = self._session, None
         if session is not None:
