@@ -15,8 +15,10 @@ import os
 from collections.abc import Mapping
 from pathlib import Path
 from types import TracebackType
+from typing import TYPE_CHECKING
 
-from catkinpy.tutorial.session import Session, random_brightness
+if TYPE_CHECKING:  # loaded with the first session: `tutorial next` with nothing to check needs none
+    from catkinpy.tutorial.session import Session
 
 
 class Checker:
@@ -32,6 +34,8 @@ class Checker:
     def session(self, robot: bool) -> Session:
         """The session for a step's runtime checks (`robot`: with the
         simulated ROSbot instead of the camera), ready for a new step."""
+        from catkinpy.tutorial.session import Session, random_brightness
+
         if self._session is not None and self._robot != robot:
             self.close()
         if self._session is not None:
