@@ -31,21 +31,23 @@ class Checker:
         self._session: Session | None = None
         self._robot = False
 
-    def session(self, robot: bool) -> Session:
-        """The session for a step's runtime checks (`robot`: with the
-        simulated ROSbot instead of the camera), ready for a new step."""
+    def session(self, robot: bool, image_saver: bool) -> Session:
+        """The session for a step's runtime checks, ready for a new step,
+        with what they share started (`robot`: the simulated ROSbot instead
+        of the camera; `image_saver`)."""
         from catkinpy.tutorial.session import Session, random_brightness
 
         if self._session is not None and self._robot != robot:
             self.close()
         if self._session is not None:
-            self._session.next_step()
-            return self._session
-        chosen = random_brightness() if self.brightness is None else self.brightness
-        session = Session(self.workspace, self.env, chosen)
-        session.__enter__()
-        self._session, self._robot = session, robot
-        return session
+            _next_step(self._session)
+        else:
+            chosen = random_brightness() if self.brightness is None else self.brightness
+            self._session = Session(self.workspace, self.env, chosen)
+            self._session.__enter__()
+            self._robot = robot
+        _start_shared(self._session, robot, image_saver)
+        return self._session
 
     @property
     def open_session(self) -> Session | None:
@@ -67,3 +69,42 @@ class Checker:
         tb: TracebackType | None,
     ) -> None:
         self.close()
+
+
+def _start_shared(session: Session, robot: bool, image_saver: bool) -> None:
+    """Start what every run of a step's checks shares and is not running
+    yet: the probe, the camera (or with `robot` the simulated ROSbot),
+    image_saver when wanted. All at once: loading rclpy takes each a while."""
+    from catkinpy.process_groups import poll_group
+
+    if session.probe is not None and poll_group(session.probe) is not None:
+        session.ended_probes.append(session.probe)  # its pipes are closed with the session
+        session.probe = None  # it ended in an earlier step: a new one
+    session.start_probe()
+    running = {started.label for started in session.started if started.exited() is None}
+    if robot and "rosbot_sim" not in running:
+        session.start_robot()
+    if not robot and "camera" not in running:
+        session.start_camera()
+    if image_saver and "image_saver" not in running:
+        session.start_image_saver()
+
+
+def _next_step(session: Session) -> None:
+    """Make the session fit for another step's checks: the learner's node
+    runs stopped, all at once (a run of the next step takes the node's
+    name), nothing found or saved remembered."""
+    import signal
+
+    from catkinpy.process_groups import signal_group, wait_group
+    from catkinpy.tutorial.session import NODE_LABEL, STOP_TIMEOUT
+
+    nodes = [s for s in session.started if s.label.startswith(NODE_LABEL) and s.exited() is None]
+    for started in nodes:
+        signal_group(started.popen, signal.SIGINT)
+    for started in nodes:
+        if wait_group(started.popen, STOP_TIMEOUT) is None:
+            session.stop(started)
+    session.findings.clear()
+    for image in session.image_files():
+        image.unlink(missing_ok=True)

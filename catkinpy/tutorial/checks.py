@@ -117,10 +117,10 @@ def _runtime_results(
     runs: dict[Run, list[tuple[int, Check]]] = {}
     for index, check in checks:
         runs.setdefault((check.run, check.node_args), []).append((index, check))
-    robot = any(_runtime_kind(c).needs_robot for _, c in checks)
-    session = checker.session(robot)
-    # Everything starts at once: loading rclpy takes each process a while.
-    session.start_shared(robot, any(_runtime_kind(c).needs_image_saver for _, c in checks))
+    session = checker.session(
+        robot=any(_runtime_kind(c).needs_robot for _, c in checks),
+        image_saver=any(_runtime_kind(c).needs_image_saver for _, c in checks),
+    )
     ordered = list(runs.items())
     # The first run, and every run that only prints, start now; the
     # others one after the other (they share the node's graph name).

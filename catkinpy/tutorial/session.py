@@ -110,6 +110,8 @@ class Session:
     robot_yaw: float = field(default_factory=lambda: random_robot_yaw())
     started: list[Started] = field(default_factory=list)
     probe: subprocess.Popen[bytes] | None = None
+    # Probes that ended and were replaced (checker.py): their pipes close with the session.
+    ended_probes: list[subprocess.Popen[bytes]] = field(default_factory=list)
     # What a check found out about the learner's node, for the checks after
     # it in any run (kind.RunContext.findings).
     findings: dict[str, str] = field(default_factory=dict)
@@ -191,35 +193,6 @@ class Session:
         from catkinpy.process_groups import stop_group
 
         stop_group(started.popen, STOP_TIMEOUT, STOP_TIMEOUT)
-
-    def start_shared(self, robot: bool, image_saver: bool) -> None:
-        """Start what every run of a step's checks shares and is not running
-        yet: the probe, the camera (or with `robot` the simulated ROSbot),
-        image_saver when wanted."""
-        self.start_probe()
-        running = {started.label for started in self.started if started.exited() is None}
-        if robot and "rosbot_sim" not in running:
-            self.start_robot()
-        if not robot and "camera" not in running:
-            self.start_camera()
-        if image_saver and "image_saver" not in running:
-            self.start_image_saver()
-
-    def next_step(self) -> None:
-        """Make the session fit for another step's checks (checker.py): the
-        learner's node runs stopped, all at once (a run of the next step
-        takes the node's name), nothing found or saved remembered."""
-        from catkinpy.process_groups import signal_group, wait_group
-
-        nodes = [s for s in self.started if s.label.startswith(NODE_LABEL) and s.exited() is None]
-        for started in nodes:
-            signal_group(started.popen, signal.SIGINT)
-        for started in nodes:
-            if wait_group(started.popen, STOP_TIMEOUT) is None:
-                self.stop(started)
-        self.findings.clear()
-        for image in self.image_files():
-            image.unlink(missing_ok=True)
 
     def wait_node(self, name: str, started: Started, timeout: float) -> dict[str, Any]:
         """The probe's answer to wait_node, which ends early when the node's
@@ -305,8 +278,8 @@ class Session:
             running = [popen for popen in running if poll_group(popen) is None]
             if running:
                 time.sleep(0.01)
-        if self.probe is not None:
-            for pipe in (self.probe.stdin, self.probe.stdout):
+        for probe in [*self.ended_probes, *([self.probe] if self.probe else [])]:
+            for pipe in (probe.stdin, probe.stdout):
                 if pipe is not None:
                     with contextlib.suppress(OSError):
                         pipe.close()
