@@ -6,14 +6,15 @@ the learner's node through its devel relay, and the rclpy probe
 
 Everything runs on a private ROS_DOMAIN_ID with localhost discovery, each
 process in its own session (started as the launch supervisor starts its
-nodes: SIGKILLed by the kernel if catkinpy dies first), and is stopped on
-exit (SIGINT, SIGTERM, then SIGKILL for the whole process group), whatever
+nodes: SIGKILLed by the kernel if catkinpy dies first), and is killed on
+exit (SIGKILL to its whole process group, see Session.close), whatever
 happened: SIGINT, SIGTERM and SIGHUP (the terminal closed) to catkinpy are a
 KeyboardInterrupt while the session is open, so its exit still runs.
 """
 
 from __future__ import annotations
 
+import contextlib
 import json
 import math
 import random
@@ -38,6 +39,7 @@ CAMERA_RATE = 100.0  # 100 frames (the node's save period) in about a second
 CAMERA_TOPIC = "/camera/rgb/image_raw"
 SAVE_SERVICE = "/image_saver/save"  # image_saver's, as the tutorial's node calls it
 SAVE_TYPE = "std_srvs/srv/Empty"
+NODE_LABEL = "node_"  # the labels of the learner's node runs: node_3
 STOP_TIMEOUT = 3.0  # seconds after SIGINT, then as long again after SIGTERM
 
 
@@ -108,6 +110,8 @@ class Session:
     robot_yaw: float = field(default_factory=lambda: random_robot_yaw())
     started: list[Started] = field(default_factory=list)
     probe: subprocess.Popen[bytes] | None = None
+    # Probes that ended and were replaced (checker.py): their pipes close with the session.
+    ended_probes: list[subprocess.Popen[bytes]] = field(default_factory=list)
     # What a check found out about the learner's node, for the checks after
     # it in any run (kind.RunContext.findings).
     findings: dict[str, str] = field(default_factory=dict)
@@ -182,7 +186,7 @@ class Session:
         relay = self.workspace / "devel" / "lib" / package / executable
         if not relay.is_file():
             raise TutorialError(f"{relay} does not exist", hint="run catkinpy make")
-        return self._start(f"node_{len(self.started)}", [str(relay), *args])
+        return self._start(f"{NODE_LABEL}{len(self.started)}", [str(relay), *args])
 
     def stop(self, started: Started) -> None:
         """Stop the process and whatever it left in its group."""
@@ -256,39 +260,32 @@ class Session:
 
     # -- lifetime ------------------------------------------------------------
     def close(self) -> None:
-        """Stop every process, all at once: each gets SIGINT, those still
-        running after STOP_TIMEOUT SIGTERM, then SIGKILL (a stop each after
-        the other cost as many waits as processes)."""
+        """Stop every process at once, with SIGKILL to each one's group: the
+        check is over and nothing in its private domain needs a goodbye
+        (SIGINT cost each process a few tenths of a second of rclpy
+        shutdown and interpreter exit, which the learner waited for); what
+        the killed participants leave in /dev/shm is removed below."""
         from catkinpy.process_groups import KILL_WAIT, poll_group, signal_group
 
         self._closing = True
         running = [started.popen for started in self.started]
         if self.probe is not None:
-            if poll_group(self.probe) is None and self.probe.stdin is not None:
-                try:
-                    self.probe.stdin.write(b'{"op": "quit"}\n')
-                    self.probe.stdin.close()
-                except OSError:
-                    pass
             running.append(self.probe)
-        stages = ((signal.SIGINT, STOP_TIMEOUT), (signal.SIGTERM, STOP_TIMEOUT),
-                  (signal.SIGKILL, KILL_WAIT))  # fmt: skip
-        for sig, wait in stages:
-            for popen in running:
-                # The probe, asked to quit, gets no SIGINT: it may be leaving already.
-                if popen is not self.probe or sig != signal.SIGINT:
-                    signal_group(popen, sig)
-            deadline = time.monotonic() + wait
-            while running and time.monotonic() < deadline:
-                time.sleep(0.02)
-                running = [popen for popen in running if poll_group(popen) is None]
-            if not running:
-                break
-        if self.probe is not None and self.probe.stdout is not None:
-            self.probe.stdout.close()
+        for popen in running:
+            signal_group(popen, signal.SIGKILL)
+        deadline = time.monotonic() + KILL_WAIT
+        while running and time.monotonic() < deadline:
+            running = [popen for popen in running if poll_group(popen) is None]
+            if running:
+                time.sleep(0.01)
+        for probe in [*self.ended_probes, *([self.probe] if self.probe else [])]:
+            for pipe in (probe.stdin, probe.stdout):
+                if pipe is not None:
+                    with contextlib.suppress(OSError):
+                        pipe.close()
         from catkinpy.ros.dds.shm import remove_ownerless
 
-        remove_ownerless()  # the files of the nodes that needed SIGKILL
+        remove_ownerless()  # the killed nodes' segments and ports
         self._tmp.cleanup()
 
     def _stop_signal(self) -> None:
