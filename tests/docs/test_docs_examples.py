@@ -4,8 +4,10 @@ exactly the step texts `tutorial show` renders."""
 
 from __future__ import annotations
 
+import contextlib
 import os
 import re
+import signal
 import subprocess
 import sys
 from pathlib import Path
@@ -14,6 +16,7 @@ import pytest
 
 from catkinpy.tutorial.render_docs import rendered_docs
 from tests.conftest import REPO
+from tests.support.cli import Result
 
 DOCS = REPO / "docs"
 SH_BLOCK = re.compile(r"^```sh\n(.*?)^```$", re.MULTILINE | re.DOTALL)
@@ -25,6 +28,23 @@ PAGE_SECONDS = {"custom-messages.md": 420}
 
 def sh_blocks(page: Path) -> list[str]:
     return SH_BLOCK.findall(page.read_text(encoding="utf-8"))
+
+
+def _run_page(script: str, home: Path, env: dict[str, str], seconds: float) -> Result:
+    """The page's shell, in a session of its own that is killed whatever
+    happens (a timeout, an interrupted run): a page's example that starts a
+    launch in the background leaves nothing behind."""
+    shell = subprocess.Popen(
+        ["bash", "-c", script], cwd=home, env=env, stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE, stdin=subprocess.DEVNULL, text=True, start_new_session=True,
+    )  # fmt: skip
+    try:
+        out, err = shell.communicate(timeout=seconds)
+    finally:
+        with contextlib.suppress(ProcessLookupError):
+            os.killpg(shell.pid, signal.SIGKILL)
+        shell.communicate()
+    return Result(shell.returncode, out, err)
 
 
 def test_the_pages_with_examples_are_found() -> None:
@@ -42,30 +62,27 @@ def test_shell_examples_run(page: Path, home: Path, ros_env: dict[str, str]) -> 
         "CATKINPY_TUTORIAL_DOMAIN_ID": ros_env["ROS_DOMAIN_ID"],
         "PATH": os.path.dirname(sys.executable) + os.pathsep + ros_env.get("PATH", ""),
     }
-    done = subprocess.run(
-        ["bash", "-c", script], cwd=home, env=env, capture_output=True, text=True,
-        timeout=PAGE_SECONDS.get(page.name, 110), stdin=subprocess.DEVNULL,
-    )  # fmt: skip
-    shown = f"{page}:\n{script}\n--- stdout\n{done.stdout}\n--- stderr\n{done.stderr}"
-    assert done.returncode == 0, shown
+    done = _run_page(script, home, env, PAGE_SECONDS.get(page.name, 110))
+    shown = f"{page}:\n{script}\n--- stdout\n{done.out}\n--- stderr\n{done.err}"
+    assert done.code == 0, shown
     if page.name == "getting-started.md":
-        assert "/example_node" in done.stdout
-        assert done.stdout.count(" done: all ") == 3
+        assert "/example_node" in done.out
+        assert done.out.count(" done: all ") == 3
     if page.name == "record-and-replay.md":
-        assert "topics:      /camera/rgb/image_raw" in done.stdout
-        assert "Brightness: " in done.stdout and "Done." in done.stdout
+        assert "topics:      /camera/rgb/image_raw" in done.out
+        assert "Brightness: " in done.out and "Done." in done.out
     if page.name == "custom-messages.md":
         for line in ("] Generated tutorial_msgs (2 messages, 1 service, 1 action)",
                      "histogram: [10, 20, 30, 40]", "tutorial_msgs/Frame", "previous: 128",
                      "uint32[] histogram", "bool success", "result: counted=3"):
-            assert line in done.stdout, shown
+            assert line in done.out, shown
     if page.name == "driving-the-rosbot.md":
-        assert "Wrote rosbot_world.png: default.yaml, a path of " in done.stdout, shown
-        assert f"{home}/my_world.yaml" in done.stdout, shown
-        assert "bad_world.yaml:2: walls[0] colour: unknown colour 'pink'" in done.stderr, shown
+        assert "Wrote rosbot_world.png: default.yaml, a path of " in done.out, shown
+        assert f"{home}/my_world.yaml" in done.out, shown
+        assert "bad_world.yaml:2: walls[0] colour: unknown colour 'pink'" in done.err, shown
     if page.name == "ros1-to-catkinpy.md":
-        assert f"{home}/catkin_ws/src/my_pkg" in done.stdout
-        assert "uint8 data" in done.stdout
+        assert f"{home}/catkin_ws/src/my_pkg" in done.out
+        assert "uint8 data" in done.out
 
 
 def test_step_docs_are_the_rendered_step_texts() -> None:
