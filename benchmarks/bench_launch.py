@@ -42,7 +42,8 @@ STEPS = REPO / "tutorial_steps"
 TIMEOUT = 30.0
 
 
-def _workspace(home: Path, env: dict[str, str]) -> Path:
+def tutorial_workspace(home: Path, env: dict[str, str]) -> Path:
+    """The tutorial's workspace at step 7, made in `home`."""
     ws = home / "ros_workspace"
     src = ws / "src"
     src.mkdir(parents=True)
@@ -149,7 +150,7 @@ def run() -> list[Result]:
             "ROS_DOMAIN_ID": str(BENCH_DOMAIN), "ROS_AUTOMATIC_DISCOVERY_RANGE": "LOCALHOST",
         })  # fmt: skip
         env.pop("ROS_PACKAGE_PATH", None)
-        ws = _workspace(home, env)
+        ws = tutorial_workspace(home, env)
         os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
         # The probe discovers as `catkinpy node list` does (catkinpy's profile).
         from catkinpy.ros.nodes.environment import prepare_cli_environment

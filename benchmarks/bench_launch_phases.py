@@ -40,7 +40,7 @@ REPO = Path(__file__).resolve().parent.parent
 if str(REPO) not in sys.path:
     sys.path.insert(0, str(REPO))
 
-from benchmarks.bench_launch import BENCH_DOMAIN, NODES, _Probe, _workspace  # noqa: E402
+from benchmarks.bench_launch import BENCH_DOMAIN, NODES, _Probe, tutorial_workspace  # noqa: E402
 from benchmarks.results import catkinpy_argv, repeat_count, user_environment  # noqa: E402
 
 _BARE_NODE = (
@@ -166,7 +166,7 @@ def run() -> None:
                     "ROS_DOMAIN_ID": str(BENCH_DOMAIN),
                     "ROS_AUTOMATIC_DISCOVERY_RANGE": "LOCALHOST"})  # fmt: skip
         env.pop("ROS_PACKAGE_PATH", None)
-        ws = _workspace(home, env)
+        ws = tutorial_workspace(home, env)
         os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
         prepare_cli_environment()
         probe = _Probe()

@@ -30,7 +30,7 @@ REPO = Path(__file__).resolve().parent.parent
 if str(REPO) not in sys.path:
     sys.path.insert(0, str(REPO))
 
-from benchmarks.bench_launch import BENCH_DOMAIN, _Probe, _workspace  # noqa: E402
+from benchmarks.bench_launch import BENCH_DOMAIN, _Probe, tutorial_workspace  # noqa: E402
 from benchmarks.results import Result, catkinpy_argv, repeat_count, user_environment  # noqa: E402
 
 # (row, argv, ROS 1's figure in seconds or None, the ROS 1 command measured)
@@ -227,7 +227,7 @@ def run() -> list[Result]:
                     "ROS_DOMAIN_ID": str(BENCH_DOMAIN),
                     "ROS_AUTOMATIC_DISCOVERY_RANGE": "LOCALHOST"})  # fmt: skip
         env.pop("ROS_PACKAGE_PATH", None)
-        ws = _workspace(home, env)
+        ws = tutorial_workspace(home, env)
         try:
             results = _verbs(ws, env, repeat)
             results += _launches(ws, env, repeat)
