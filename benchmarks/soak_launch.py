@@ -26,6 +26,7 @@ quarter, every one decodable. Exit 1 when not flat or anything is left.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import os
 import re
 import signal
@@ -162,7 +163,8 @@ def soak(minutes: float, interval: float, warmup: float, wanted_domain: int | No
                 seen = tree + [p for p in others if p.pid not in marked_daemons(others)]
                 os.killpg(launch.pid, signal.SIGINT)
                 stop_seconds = _wait_gone(tree, STOP_TIMEOUT)
-                launch.wait(timeout=STOP_TIMEOUT)
+                with contextlib.suppress(subprocess.TimeoutExpired):
+                    launch.wait(timeout=STOP_TIMEOUT)  # else killed below, and reported
             finally:
                 if launch.poll() is None:
                     os.killpg(launch.pid, signal.SIGKILL)
