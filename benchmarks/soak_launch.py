@@ -13,7 +13,10 @@ graph daemon the launch starts) apart; and the Fast DDS files of /dev/shm
 they map or hold (count, allocated bytes). Images are counted and each is
 decoded by Pillow. Then SIGINT to the launch's process group (what Ctrl-C in
 a terminal sends), timed until every process of the tree is gone; then
-`catkinpy daemon stop`, and a look for any process or /dev/shm file left.
+`catkinpy daemon stop`, and a look for any process or /dev/shm file left (a
+Fast DDS file is left when it was not there before the launch, is the same
+file, inode and all, and no process maps or holds it: a port's name recurs
+across domains, so other suites' participants may share one).
 
 Flat, the rule (the measured window cut in quarters by time): the tree's and
 the daemon's RSS, last quarter's mean within 10% of the first quarter's;
@@ -48,6 +51,7 @@ from benchmarks.soak_probe import (  # noqa: E402
     marked_pids,
     saved_images,
     shm_files,
+    shm_snapshot,
     shm_still_there,
     soak_processes,
     still_running,
@@ -135,6 +139,8 @@ def soak(minutes: float, interval: float, warmup: float, wanted_domain: int | No
         checked: dict[str, bool] = {}
         samples: list[Sample] = []
         seen: list[SoakProcess] = []
+        # Files there before the launch are not its own, though its nodes may use them.
+        before = shm_snapshot()
         with log.open("wb") as out:
             started = time.monotonic()
             launch = subprocess.Popen(
@@ -177,14 +183,17 @@ def soak(minutes: float, interval: float, warmup: float, wanted_domain: int | No
         left = sorted(marked_pids(marker))
         for pid in left:  # the soak's own clean-up: nothing of it may outlive it
             os.kill(pid, signal.SIGKILL)
-        shm_left = shm_still_there(set().union(*(s.shm_names for s in samples)))
+        used = set().union(*(s.shm_names for s in samples))
+        shm_left, shm_shared = shm_still_there(used - before)
         images = saved_images(ws, checked, final=True)
         output = log.read_text(errors="replace")
     if lock >= 0:
         os.close(lock)
     verdict = judge(samples, images, stop_seconds, left_after_launch, left, shm_left,
                     daemon_stop, launch.returncode)  # fmt: skip
-    print_report(samples, verdict, first_image, _log_notes(output))
+    shared = (f"; {len(shm_shared)} Fast DDS files it made still used by other processes (a "
+              f"port's name recurs across domains): {shm_shared[:6]}") if shm_shared else ""
+    print_report(samples, verdict, first_image, _log_notes(output) + shared)
     return verdict
 
 

@@ -136,16 +136,43 @@ def shm_files(names: Iterable[str]) -> tuple[int, frozenset[tuple[str, int]]]:
     return size, frozenset(found)
 
 
-def shm_still_there(files: Iterable[tuple[str, int]]) -> list[str]:
-    """Those of `files` (name, inode) that still exist: the same files."""
-    left = []
+def shm_snapshot() -> frozenset[tuple[str, int]]:
+    """Every Fast DDS file in /dev/shm now, as (name, inode)."""
+    try:
+        names = [n for n in os.listdir(SHM_DIR) if n.startswith(FAST_DDS_PREFIXES)]
+    except OSError:
+        return frozenset()
+    return shm_files(names)[1]
+
+
+def shm_still_there(files: Iterable[tuple[str, int]]) -> tuple[list[str], list[str]]:
+    """Those of `files` (name, inode) that still exist, the same files: those
+    no process maps or holds open (left), and those another process uses (a
+    port's name recurs across domains: other domains' participants share it)."""
+    there = []
     for name, inode in files:
         try:
             if os.lstat(SHM_DIR / name).st_ino == inode:
-                left.append(name)
+                there.append(name)
         except OSError:
             continue
-    return sorted(left)
+    users = _shm_users()
+    used = sorted(name for name in there if _base(name) in users)
+    return sorted(set(there) - set(used)), used
+
+
+def _base(name: str) -> str:
+    """The segment or port a file belongs to: itself, its lock, its semaphore."""
+    base = name.removeprefix("sem.").removesuffix("_mutex")
+    return base.removesuffix("_el").removesuffix("_sl")
+
+
+def _shm_users() -> set[str]:
+    """The segments and ports (by _base) that some process now maps or holds open."""
+    return {
+        _base(name) for entry in os.listdir(PROC) if entry.isdigit()
+        for name in _shm_names(int(entry))
+    }  # fmt: skip
 
 
 @dataclass(frozen=True)
