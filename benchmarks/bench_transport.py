@@ -5,12 +5,16 @@ catkinpy's Fast DDS profile (catkinpy/ros/dds/fastdds_profile.xml).
     `catkinpy node list` is) starts, and we time from its node's creation
     until it sees the publisher's node, and until its first message arrives.
     Repeated N times; median, p90, max and the count of slow (> 1 s) tries.
-(b) latency: 640x480 rgb8 frames at 30 Hz from one process to another,
-    receive time minus header stamp; median and p99.
+(b) images: camera -> node latency as in tutorial_2.launch (the bundled
+    camera, image_saver and the tutorial's node), p50, p99 and frames lost
+    next to the target and rospy's figures, with the budget of one frame
+    (benchmarks/image_pipeline.py; docs/notes/image-latency.md).
 
 Run: `.venv/bin/python benchmarks/bench_transport.py [--tries N]`
-(or through `python -m benchmarks`, which calls `run()`).
-The child processes are benchmarks/transport_roles.py.
+(or through `python -m benchmarks`, which calls `run()`);
+`--images-only [--against main]` measures only (b), alternating with the
+bundled nodes and profile of git ref main. The child processes are
+benchmarks/transport_roles.py and benchmarks/image_roles.py.
 """
 
 from __future__ import annotations
@@ -31,6 +35,7 @@ REPO = Path(__file__).resolve().parent.parent
 if str(REPO) not in sys.path:
     sys.path.insert(0, str(REPO))
 
+from benchmarks import image_pipeline  # noqa: E402
 from benchmarks.results import (  # noqa: E402
     Result,
     baseline,
@@ -45,6 +50,8 @@ BENCH_DOMAIN = "101"
 SLOW_S = 1.0
 RANGES = ("LOCALHOST", "SUBNET")
 ROLES = str(Path(__file__).resolve().parent / "transport_roles.py")
+IMAGE_WINDOWS = 4  # alternating windows, each a fresh camera, image_saver and node
+IMAGE_WINDOW_S = 10.0
 # `--profile PATH`: measure another profile than the shipped one (tuning).
 _profile_override: list[str] = []
 
@@ -133,20 +140,6 @@ def measure_discovery(with_profile: bool, discovery_range: str, tries: int) -> d
     }
 
 
-def measure_latency(with_profile: bool, frames: int) -> dict[str, float]:
-    env = _env(with_profile, "LOCALHOST")
-    pub = _start(["publisher", "image", "30"], env)
-    try:
-        out = subprocess.run(
-            [sys.executable, ROLES, "latency", str(frames)],
-            env=env, capture_output=True, text=True, timeout=60,
-        )
-    finally:
-        _stop(pub)
-    lat = json.loads(out.stdout.strip().splitlines()[-1])["latency_ms"]
-    return {**_summary(lat), "frames": float(len(lat))}
-
-
 def _fmt(summary: dict[str, float], unit: float = 1.0, suffix: str = "s") -> str:
     if not summary:
         return "n/a"
@@ -155,7 +148,7 @@ def _fmt(summary: dict[str, float], unit: float = 1.0, suffix: str = "s") -> str
     )
 
 
-def measure_all(tries: int, frames: int) -> dict[str, Any]:
+def measure_all(tries: int) -> dict[str, Any]:
     """Both cases with and without the profile; prints a table of figures."""
     figures: dict[str, Any] = {}
     for discovery_range in RANGES:
@@ -169,15 +162,6 @@ def measure_all(tries: int, frames: int) -> dict[str, Any]:
                 f" failed {result['failures']}",
                 flush=True,
             )
-    for with_profile in (False, True) if frames else ():
-        label = f"latency {'profile' if with_profile else 'default'}"
-        result = measure_latency(with_profile, frames)
-        figures[label] = result
-        print(
-            f"    {label:32} 640x480 rgb8 30 Hz: {_fmt(result, 1.0, 'ms')}"
-            f" ({int(result['frames'])} frames)",
-            flush=True,
-        )
     return figures
 
 
@@ -215,10 +199,10 @@ def measure_run_start(repeat: int) -> tuple[float, float]:
         return statistics.median(runs), statistics.median(plain)
 
 
-def run(tries: int | None = None, frames: int = 150) -> list[Result]:
+def run(tries: int | None = None, windows: int = IMAGE_WINDOWS) -> list[Result]:
     """Measure and return the figures with their targets (python -m benchmarks)."""
     tries = tries or repeat_count(20)
-    figures = measure_all(tries, frames)
+    figures = measure_all(tries)
     results: list[Result] = []
     for discovery_range in RANGES:
         default = figures[f"discovery {discovery_range} default"]
@@ -236,17 +220,8 @@ def run(tries: int | None = None, frames: int = 150) -> list[Result]:
                 f" slow {default['slow']}/{tries}",
             )
         )
-    if frames:
-        default, tuned = figures["latency default"], figures["latency profile"]
-        results.append(
-            Result(
-                "image latency (900 KB, 30 Hz), median",
-                tuned["median"] / 1000,
-                limit=0.008,
-                note=f"p99 {tuned['p99']:.1f} ms; without profile: median "
-                f"{default['median']:.1f} ms p99 {default['p99']:.1f} ms",
-            )
-        )
+    if windows:
+        results += image_pipeline.results(windows, IMAGE_WINDOW_S)
     with_catkinpy, plain = measure_run_start(repeat_count(10))
     results.append(
         Result(
@@ -262,7 +237,10 @@ def run(tries: int | None = None, frames: int = 150) -> list[Result]:
 def main(argv: Sequence[str]) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0] if __doc__ else None)
     parser.add_argument("--tries", type=int, default=None)
-    parser.add_argument("--frames", type=int, default=150)
+    parser.add_argument("--windows", type=int, default=IMAGE_WINDOWS,
+                        help="image windows of %(default)s s each (0: none)")
+    parser.add_argument("--images-only", action="store_true")
+    parser.add_argument("--against", help="with --images-only: alternate with this git ref")
     parser.add_argument("--profile", help="a Fast DDS profile to compare instead of catkinpy's")
     parser.add_argument("--discovery-only", action="store_true")
     options = parser.parse_args(argv)
@@ -270,7 +248,13 @@ def main(argv: Sequence[str]) -> int:
         _profile_override.append(str(Path(options.profile).resolve()))
     from benchmarks.__main__ import report
 
-    results = run(options.tries, 0 if options.discovery_only else options.frames)
+    if options.images_only and options.against:
+        image_pipeline.compare(options.against, options.windows, IMAGE_WINDOW_S)
+        return 0
+    if options.images_only:
+        return 0 if report(image_pipeline.results(options.windows, IMAGE_WINDOW_S),
+                           baseline()) else 1  # fmt: skip
+    results = run(options.tries, 0 if options.discovery_only else options.windows)
     return 0 if report(results, baseline()) else 1
 
 

@@ -9,7 +9,8 @@ verb is run as a user runs it (a fresh `catkinpy` process), BENCH_REPEAT
 times (default 20): median and max. Then the launch itself (command -> the
 three nodes, their topics and saved_images seen by a probe already in the
 graph), `catkinpy run astra_launch camera` -> visible, and the camera ->
-node image latency with the tutorial's node also subscribed (bench_nodes).
+node image latency as in tutorial_2.launch, with its budget
+(benchmarks/image_pipeline.py).
 
 Run: `.venv/bin/python -m benchmarks waits`.
 """
@@ -142,73 +143,16 @@ def _launches(ws: Path, env: dict[str, str], repeat: int) -> list[Result]:
                 "roslaunch 3.5 s (with roscore); catkinpy was 2.5 s")
 
 
-def _best_ms(action: object, tries: int = 60) -> float:
-    assert callable(action)
-    times = []
-    for _ in range(tries):
-        started = time.perf_counter()
-        action()
-        times.append(time.perf_counter() - started)
-    return min(times) * 1000
-
-
-def latency_budget() -> dict[str, float]:
-    """The in-process parts of one 640x480 rgb8 frame's trip, best of 60 (ms):
-    the camera's message preparation (its bytes into the message), the
-    publish-side conversion to the C message and CDR serialisation (what
-    rclpy's publish does before Fast DDS), and the receive side's
-    deserialisation and conversion to Python. The rest of the p50 is Fast
-    DDS's shared-memory transfer and the subscriber's executor waking up."""
-    import numpy
-    from rclpy.serialization import deserialize_message, serialize_message
-    from sensor_msgs.msg import Image
-
-    data = numpy.random.default_rng(1).integers(0, 256, 640 * 480 * 3, numpy.uint8).tobytes()
-    message = Image(height=480, width=640, encoding="rgb8", step=640 * 3)
-    prepare = _best_ms(lambda: setattr(message, "data", data))
-    serialise = _best_ms(lambda: serialize_message(message))
-    raw = serialize_message(message)
-    receive = _best_ms(lambda: deserialize_message(raw, Image))
-    return {"prepare": prepare, "to C + serialise": serialise, "deserialise + to Python": receive}
-
-
-def _budget_as_a_node() -> dict[str, float]:
-    """latency_budget() in a process with a node's environment (its
-    allocator settings: catkinpy/ros/nodes/environment.py)."""
-    import json
-
-    from catkinpy.ros.nodes.environment import node_environment
-
-    code = ("import json, sys; sys.path.insert(0, sys.argv[1]); "
-            "from benchmarks.bench_waits import latency_budget; "
-            "print(json.dumps(latency_budget()))")  # fmt: skip
-    done = subprocess.run([sys.executable, "-c", code, str(REPO)], env=node_environment(),
-                          capture_output=True, text=True, check=True, timeout=120)  # fmt: skip
-    budget: dict[str, float] = json.loads(done.stdout.strip().splitlines()[-1])
-    return budget
-
-
 def _camera(repeat: int) -> list[Result]:
-    from benchmarks.bench_nodes import measure_pipeline, measure_run_to_graph, window_seconds
+    from benchmarks import image_pipeline
+    from benchmarks.bench_nodes import measure_run_to_graph
+    from benchmarks.bench_transport import IMAGE_WINDOW_S, IMAGE_WINDOWS
 
     visible = measure_run_to_graph(repeat)["visible"]
     results = _row("rosrun astra_launch camera -> visible", visible, 0.5, None,
                    "0.71 s (after roscore)")
-    pipe = measure_pipeline(window_seconds())
-    budget = _budget_as_a_node()
-    rest = pipe["median_ms"] - sum(budget.values())
-    parts = ", ".join(f"{name} {ms:.2f} ms" for name, ms in budget.items())
-    results += [
-        Result("latency budget: in-process parts", sum(budget.values()) / 1000,
-               note=f"{parts}; transfer + wake-up (rest of p50) {rest:.2f} ms"),
-        Result("camera -> node latency p50", pipe["median_ms"] / 1000, limit=0.003,
-               note=f"{pipe['frames']:.0f} frames, tutorial node also subscribed; "
-               "rospy TCPROS p50 3.0 ms"),
-        Result("camera -> node latency p99", pipe["p99_ms"] / 1000, limit=0.006,
-               note="rospy TCPROS p99 7.7 ms"),
-        Result("camera -> node frames lost (a count)", float(pipe["lost"]), limit=0.0,
-               note=f"the camera skipped {pipe['late']:.0f} periods (load)"),
-    ]  # fmt: skip
+    # The image rows: bench_transport's (benchmarks/image_pipeline.py), with its budget.
+    results += image_pipeline.results(IMAGE_WINDOWS, IMAGE_WINDOW_S)
     return results
 
 

@@ -1,5 +1,6 @@
-"""The child processes of bench_transport.py: a publisher, a fresh
-discovering process and an image receiver. They import rclpy; the
+"""The child processes of bench_transport.py's discovery figures: a
+publisher and a fresh discovering process (the images have
+benchmarks/image_roles.py). They import rclpy; the
 benchmark process never does. Run as `python transport_roles.py ROLE ...`.
 """
 
@@ -8,7 +9,6 @@ from __future__ import annotations
 import json
 import sys
 import time
-from typing import Any
 
 
 def publisher(kind: str, rate: float) -> None:
@@ -16,27 +16,15 @@ def publisher(kind: str, rate: float) -> None:
     from rclpy.executors import ExternalShutdownException
     from rclpy.node import Node
     from rclpy.utilities import try_shutdown
+    from std_msgs.msg import Header
 
     rclpy.init()
     node = Node("bench_publisher")
-    msg: Any
-    if kind == "image":
-        from sensor_msgs.msg import Image
-
-        msg = Image(height=480, width=640, encoding="rgb8", step=640 * 3)
-        msg.data = bytes(640 * 480 * 3)
-        pub = node.create_publisher(Image, "bench_image", 5)
-    else:
-        from std_msgs.msg import Header
-
-        msg = Header()
-        pub = node.create_publisher(Header, "bench_small", 10)
+    msg = Header()
+    pub = node.create_publisher(Header, "bench_small", 10)
 
     def tick() -> None:
-        if kind == "image":
-            msg.header.stamp = node.get_clock().now().to_msg()
-        else:
-            msg.stamp = node.get_clock().now().to_msg()
+        msg.stamp = node.get_clock().now().to_msg()
         pub.publish(msg)
 
     node.create_timer(1.0 / rate, tick)
@@ -73,41 +61,12 @@ def discover() -> None:
     try_shutdown()
 
 
-def latency(frames: int) -> None:
-    import rclpy
-    from rclpy.node import Node
-    from rclpy.time import Time
-    from rclpy.utilities import try_shutdown
-    from sensor_msgs.msg import Image
-
-    rclpy.init()
-    node = Node("bench_receiver")
-    lat: list[float] = []
-    skip = [15]  # the first frames include discovery and allocation
-
-    def receive(msg: Image) -> None:
-        now = node.get_clock().now()
-        if skip[0] > 0:
-            skip[0] -= 1
-            return
-        lat.append((now - Time.from_msg(msg.header.stamp)).nanoseconds / 1e6)
-
-    node.create_subscription(Image, "bench_image", receive, 5)
-    deadline = time.monotonic() + 30.0
-    while len(lat) < frames and time.monotonic() < deadline:
-        rclpy.spin_once(node, timeout_sec=0.1)
-    print(json.dumps({"latency_ms": lat}), flush=True)
-    try_shutdown()
-
-
 def main(argv: list[str]) -> int:
     role, *rest = argv
     if role == "publisher":
         publisher(rest[0], float(rest[1]))
     elif role == "discover":
         discover()
-    elif role == "latency":
-        latency(int(rest[0]))
     else:
         print(f"unknown role {role!r}", file=sys.stderr)
         return 2

@@ -48,12 +48,14 @@ def install_quiet_signals() -> None:
 install_quiet_signals()
 
 
-def run(make_node: Callable[[], Node], program: str) -> NoReturn:
+def run(make_node: Callable[[], Node], program: str, *, events_executor: bool = False) -> NoReturn:
     """Init rclpy with this process's arguments, create the node and spin it
     until Ctrl-C or SIGTERM (exit 0). A NodeConfigError or bad arguments
-    print one line on stderr and exit 1."""
+    print one line on stderr and exit 1. `events_executor`: rclpy's
+    EventsExecutor (C++) instead of the SingleThreadedExecutor (Python), for
+    the nodes on the image path (see _executor)."""
     import rclpy
-    from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+    from rclpy.executors import ExternalShutdownException
     from rclpy.utilities import ok
 
     # rclpy.init() installs its own handlers, which shut ROS down from a thread
@@ -89,11 +91,15 @@ def run(make_node: Callable[[], Node], program: str) -> NoReturn:
     sys.unraisablehook = report_unless_stopping
     node: Node | None = None
     try:
-        executor = SingleThreadedExecutor()
+        executor = _executor(events_executor)
         _watch_for_stuck_shutdown(executor, stops)
         node = make_node()
         executor.add_node(node)
-        executor.spin()
+        # spin_once in a loop, not spin(): the EventsExecutor's spin() never
+        # returns once the context is shut down, and turns a core meanwhile
+        # (rclpy 7.1); its spin_once raises ExternalShutdownException then.
+        while ok():
+            executor.spin_once(timeout_sec=SPIN_TIMEOUT)
     except NodeConfigError as error:
         print(f"{program}: error: {error}", file=sys.stderr)
         _shutdown()
@@ -112,6 +118,20 @@ def run(make_node: Callable[[], Node], program: str) -> NoReturn:
 
 STUCK_SHUTDOWN = 5.0
 SHUTDOWN_POLL = 0.1
+SPIN_TIMEOUT = 0.5  # s; only bounds how long a lost wake-up on shutdown lasts
+
+
+def _executor(events: bool) -> Executor:
+    """The EventsExecutor takes a frame from its subscription, converts it and
+    calls back from C++, where the SingleThreadedExecutor rebuilds its wait
+    set in Python at every wake-up (docs/notes/image-latency.md)."""
+    if events:
+        from rclpy.experimental.events_executor import EventsExecutor
+
+        return EventsExecutor()
+    from rclpy.executors import SingleThreadedExecutor
+
+    return SingleThreadedExecutor()
 
 
 def _watch_for_stuck_shutdown(executor: Executor, stops: list[int]) -> None:

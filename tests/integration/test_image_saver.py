@@ -80,10 +80,10 @@ def test_without_save_all_image_each_save_call_saves_the_next_frame(
     assert len(images_in(tmp_path / "shots")) == 2
 
 
-def publish_until_saved(graph: GraphProbe, message: Any, folder: Path) -> Path:
+def publish_until_saved(graph: GraphProbe, message: Any, folder: Path, qos: Any = 10) -> Path:
     from sensor_msgs.msg import Image
 
-    publisher = graph.node.create_publisher(Image, "/image", 10)
+    publisher = graph.node.create_publisher(Image, "/image", qos)
     try:
         def saved() -> list[Path]:
             publisher.publish(message)
@@ -145,6 +145,22 @@ def test_encodings_are_written_losslessly_as_png(
     saved = publish_until_saved(graph, image_message(encoding, pixels), tmp_path)
     with PillowImage.open(saved) as image:
         assert numpy.array_equal(numpy.asarray(image), expected), numpy.asarray(image)
+    assert "Traceback" not in saver.output()
+
+
+def test_frames_of_a_best_effort_camera_are_saved(
+    procs: ProcessGroup, graph: GraphProbe, tmp_path: Path
+) -> None:
+    """Real camera drivers often publish best effort (sensor data QoS): a
+    reliable subscription would get none of their frames."""
+    from rclpy.qos import qos_profile_sensor_data
+
+    saver = procs.start(saver_argv(image="/image", filename_format=tmp_path / "f%04d.png"))
+    graph.wait_for_node("/image_saver")
+    message = image_message("rgb8", RGB)
+    saved = publish_until_saved(graph, message, tmp_path, qos_profile_sensor_data)
+    with PillowImage.open(saved) as image:
+        assert numpy.array_equal(numpy.asarray(image), RGB)
     assert "Traceback" not in saver.output()
 
 

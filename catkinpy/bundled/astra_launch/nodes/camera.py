@@ -91,11 +91,18 @@ class Camera(Node):
 
     def publish_loop(self) -> None:
         """Publish a frame every 1/rate s, on time: a late frame does not
-        delay the next ones, and periods missed altogether are skipped."""
+        delay the next ones, and periods missed altogether are skipped. Each
+        frame is put in the message while waiting for its time, so that only
+        the stamp and the publish call lie between its stamp and its
+        subscribers (0.1 ms less; docs/notes/image-latency.md)."""
         due = time.monotonic()
+        prepared = self.prepare_frame()
         while not self.stopping:
             try:
-                self.publish_frame()
+                if prepared:
+                    self.publish_prepared()
+                self.count += 1
+                prepared = self.prepare_frame()
             except RuntimeError:
                 if self.context.ok():
                     raise
@@ -116,26 +123,30 @@ class Camera(Node):
             self.frames.join(timeout=1.0)
         super().destroy_node()  # type: ignore[no-untyped-call]
 
-    def publish_frame(self) -> None:
+    def prepare_frame(self) -> bool:
+        """Frame `count` into the message, all but its stamp and frame_id;
+        False (and a warning, once) if it cannot be made."""
         source = self.source  # one source per frame, even while it is replaced
         config = source.config
         try:
             data = source.frame(self.count)
         except FrameError as error:
             self.problems.warning(f"{error}; frame skipped")
-            self.count += 1
-            return
+            return False
         message = self.message
-        message.header.stamp = self.get_clock().now().to_msg()
-        message.header.frame_id = self.frame_id
         message.height = config.height
         message.width = config.width
         message.encoding = "rgb8"
         message.is_bigendian = 0
         message.step = config.width * 3
         message.data = data
+        return True
+
+    def publish_prepared(self) -> None:
+        message = self.message
+        message.header.stamp = self.get_clock().now().to_msg()
+        message.header.frame_id = self.frame_id
         self.publisher.publish(message)
-        self.count += 1
 
     def reconfigure(self, changes: dict[str, Any]) -> None:
         """A runtime parameter change: checked in full before anything changes."""
@@ -166,7 +177,7 @@ def make_source(config: CameraConfig) -> FrameSource:
 
 
 def main() -> None:
-    node_support.run(Camera, "camera")
+    node_support.run(Camera, "camera", events_executor=True)
 
 
 if __name__ == "__main__":

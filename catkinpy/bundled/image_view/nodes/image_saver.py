@@ -33,6 +33,8 @@ from pathlib import Path
 from typing import Any
 
 from rclpy.node import Node
+from rclpy.qos import QoSProfile, ReliabilityPolicy
+from rclpy.serialization import deserialize_message
 from sensor_msgs.msg import Image
 from std_srvs.srv import Empty
 
@@ -75,7 +77,19 @@ class ImageSaver(Node):
         self.problems = node_support.OnceLog(self)
         self.count = 0
         self.continue_after_existing_files()
-        self.subscription = self.create_subscription(Image, "image", self.image_callback, 1)
+        # raw: frames arrive as their CDR bytes, made into a message only when
+        # one is saved. With save_all_image false (tutorial_2.launch) nearly
+        # every frame is dropped, and converting each to Python (two copies of
+        # 0.9 MB) took the CPU that the other subscribers need at that moment.
+        # Best effort (as ROS 2's image_view subscribes, sensor data QoS): it
+        # gets frames from reliable and best-effort cameras alike, and sends
+        # the camera no acknowledgements to handle while it delivers a frame.
+        # One frame queued, as ROS 1's queue size 1.
+        best_effort = ReliabilityPolicy.BEST_EFFORT
+        qos = QoSProfile(depth=1, reliability=best_effort)  # type: ignore[no-untyped-call]
+        self.subscription = self.create_subscription(
+            Image, "image", self.frame_callback, qos, raw=True
+        )
         self.save_service = self.create_service(Empty, "~/save", self.save_callback)
         node_support.on_parameter_change(self, DEFAULTS, self.reconfigure)
 
@@ -83,9 +97,11 @@ class ImageSaver(Node):
         self.save_requested = True
         return response
 
+    def frame_callback(self, frame: bytes) -> None:
+        if self.save_all_image or self.save_requested:
+            self.image_callback(deserialize_message(frame, Image))
+
     def image_callback(self, image: Image) -> None:
-        if not (self.save_all_image or self.save_requested):
-            return
         if not image.data:
             self.problems.warning("Couldn't save image, no data!")
             return
@@ -157,7 +173,7 @@ def check_settings(filename_format: str, encoding: str) -> None:
 
 
 def main() -> None:
-    node_support.run(ImageSaver, "image_saver")
+    node_support.run(ImageSaver, "image_saver", events_executor=True)
 
 
 if __name__ == "__main__":
