@@ -98,6 +98,32 @@ def test_local_participants_counts_live_processes(
     assert local_participants(domain) == 1
 
 
+def test_graph_is_complete_only_with_every_participants_node_names(
+    graph: GraphProbe, ros_env: dict[str, str]
+) -> None:
+    """A participant of two nodes (the graph daemon's while it runs a job:
+    its node and the job's) must not make up for another whose node names
+    are still on the way: counting names, a graph just joined was complete
+    without the probe's node 7 times in 8 (and `param list` through a
+    just-started daemon left the probe out)."""
+    import rclpy
+
+    from catkinpy.ros.graph.live import Graph
+
+    probe = f"/test_probe_{ros_env['ROS_DOMAIN_ID']}"
+    for _join in range(3):  # each join is a fresh race
+        with Graph("daemon") as joined:
+            job_node = rclpy.create_node(
+                "_catkinpy_daemon_job", context=joined.context,
+                start_parameter_services=False, enable_rosout=False,
+            )  # fmt: skip
+            try:
+                assert joined.wait_until(joined.names_complete, 10)
+                assert probe in joined.snapshot().nodes
+            finally:
+                job_node.destroy_node()  # type: ignore[no-untyped-call]
+
+
 def test_in_process_run_returns_instead_of_exiting(
     two_nodes: None, capsys: pytest.CaptureFixture[str]
 ) -> None:

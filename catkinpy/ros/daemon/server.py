@@ -41,7 +41,7 @@ from catkinpy.ros.daemon.client import ALONE_TIMEOUT, IDLE_TIMEOUT, FrameReader
 from catkinpy.ros.daemon.session import JOIN_WAIT, Sessions
 from catkinpy.ros.dds.procfs import peer_credentials
 from catkinpy.ros.dds.shm import remove_ownerless
-from catkinpy.ros.graph.live import DISCOVERY_TOPIC
+from catkinpy.ros.graph.named import DISCOVERY_TOPIC
 
 if TYPE_CHECKING:
     from catkinpy.ros.graph.live import Graph

@@ -18,7 +18,7 @@ class Found:
     expected: int | None  # participants alive on this host (bound ports); None: unknown
     localhost: bool  # ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST: this host is the graph
     names: int  # node names known, leftovers of ended participants left out
-    named: Set[Any]  # participants with a node whose endpoints are known
+    named: Set[Any]  # participants an endpoint of which carries its node's name (named.py)
 
 
 @dataclass(frozen=True)

@@ -34,6 +34,7 @@ from catkinpy.ros.dds.guid import GuidPrefix
 from catkinpy.ros.dds.participants import local_participants, localhost_only
 from catkinpy.ros.graph.completeness import Found, judge
 from catkinpy.ros.graph.ghosts import GhostFilter
+from catkinpy.ros.graph.named import DISCOVERY_TOPIC, named_participants
 from catkinpy.ros.messages.catalog import ros1_type_name
 
 POLL = 0.02
@@ -43,7 +44,6 @@ SETTLE_DEADLINE = 1.5
 FRESH_AGE = 3.0
 FRESH_QUIET = 0.25
 MISSING_GRACE = 2.5
-DISCOVERY_TOPIC = "ros_discovery_info"
 # catkinpy's own processes (these commands, the daemon, the param server, the
 # tutorial probe) log nothing through rcl: without this each left an empty
 # ~/.ros/log/python_<pid>_<time>.log (66 after one run through the tutorial).
@@ -292,7 +292,9 @@ class Graph:
             writers -= self.ended
         names = len(set(self._node_names()) - self.ghosts.last)
         readers = {_prefix(i) for i in self._discovery_endpoints(publishers=False)}
-        named = set(self.node_prefixes().values())
+        # Not node_prefixes(): it keys every endpoint whose names have not
+        # arrived under one placeholder name, so such a participant looked named.
+        named = named_participants(self.node, writers)
         verdict = judge(Found(writers, readers, expected, localhost_only(), names, named))
         # Known to be incomplete: participants run here that discovery has not
         # found, or found ones have not told their node names yet.
