@@ -30,6 +30,27 @@ def named_participants(node: Any, wanted: set[GuidPrefix]) -> set[GuidPrefix]:
     """Those of `wanted` (participant GUID prefixes) that have an endpoint
     carrying a node name, as rclpy node `node` sees the graph."""
     named: set[GuidPrefix] = set()
+    seen: set[GuidPrefix] = set()
+    for topic in NAMED_TOPICS:
+        for info in node.get_publishers_info_by_topic(topic):
+            prefix = GuidPrefix.of_gid(info.endpoint_gid)
+            seen.add(prefix)
+            if info.node_name != UNKNOWN_NAME:
+                named.add(prefix)
+        if wanted <= named:
+            return set(wanted)
+    # A participant with neither publisher (no node, or nodes rclcpp let go
+    # without both): any endpoint of it will do. Looking at every topic costs
+    # a few ms, paid only for such participants; one whose publishers are
+    # there unnamed is only waiting for its names.
+    bare = wanted - seen
+    if bare:
+        named |= _named_by_any_endpoint(node, bare)
+    return named & wanted
+
+
+def _named_by_any_endpoint(node: Any, wanted: set[GuidPrefix]) -> set[GuidPrefix]:
+    named: set[GuidPrefix] = set()
 
     def take(infos: Iterable[Any]) -> bool:
         for info in infos:
@@ -37,17 +58,11 @@ def named_participants(node: Any, wanted: set[GuidPrefix]) -> set[GuidPrefix]:
                 named.add(GuidPrefix.of_gid(info.endpoint_gid))
         return wanted <= named
 
-    for topic in NAMED_TOPICS:
-        if take(node.get_publishers_info_by_topic(topic)):
-            return wanted
-    # A node without those publishers (rclcpp lets a node go without both):
-    # any endpoint will do. Every topic costs a few ms, paid only while a
-    # participant is unnamed.
     for topic, _types in node.get_topic_names_and_types(no_demangle=True):
         if topic == DISCOVERY_TOPIC:
             continue  # a participant's own endpoints: never a node's
         if take(node.get_publishers_info_by_topic(topic, no_mangle=True)) or take(
             node.get_subscriptions_info_by_topic(topic, no_mangle=True)
         ):
-            return wanted
+            break
     return named & wanted
