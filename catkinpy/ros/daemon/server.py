@@ -268,6 +268,7 @@ class Daemon:
             self.joined.wait()
             if self.graph is None:
                 return {"ok": False, "error": f"the daemon could not join: {self.failure!r}"}
+            self.sessions.seats.prune()  # no client kept for a job may list a service
             with self.lock:
                 self.requests += 1
                 return {"ok": True, "graph": self._graph(self.graph)}
@@ -298,6 +299,7 @@ class Daemon:
     def close(self) -> None:
         os.close(self.wake_read)
         os.close(self.wake_write)
+        self.sessions.seats.close()
         # Leave the graph in one piece: wait (bounded) for a request in progress.
         if self.lock.acquire(timeout=3.0) and self.graph is not None:
             self.graph.close()

@@ -23,18 +23,19 @@ Protocol (one connection per job; every message one JSON line):
                       (end of file)               the client is gone: the job ends
 
 Streaming and backpressure. A job runs in the connection's thread on a
-node of its own, in the daemon's participant (already in the graph, its
-discovery done), with an executor of its own: a slow job never delays
-another. Its output is sent as it comes, split into frames of at most
+node of its own while it runs (a seat, seats.py: kept for the next job
+with its service clients), in the daemon's participant (already in the
+graph, its discovery done), with an executor of its own: a slow job never
+delays another. Its output is sent as it comes, split into frames of at most
 CHUNK characters, with blocking writes: while a client reads slowly, the
 job's thread waits in the write, spins nothing and takes no message off
 its subscription, whose middleware queue (KEEP_LAST, the depth the verb
 asked for) drops the oldest messages: what a slow client costs the daemon
 is bounded (one node, its subscription's queue, a socket buffer), never a
 growing backlog. Between its own waits the job looks at the connection
-every POLL (20 ms): end of file or an error ends it and its node (its
-subscriptions, publishers and clients) is destroyed, so a killed client
-leaves nothing behind; an interrupt becomes a KeyboardInterrupt. The
+every POLL (20 ms): end of file or an error ends it and what it made on
+its node (subscriptions, publishers; clients but those seats.py keeps) is
+destroyed, so a killed client leaves nothing behind; an interrupt becomes a KeyboardInterrupt. The
 heartbeat lets the client tell a daemon that waits (a quiet topic) from a
 hung one.
 
@@ -48,17 +49,17 @@ installed_types_only, where every type lookup passes).
 from __future__ import annotations
 
 import json
-import os
 import select
 import socket
 import sys
 import threading
 import time
 from collections.abc import Callable, Mapping
-from typing import TYPE_CHECKING, Any, Protocol
+from typing import TYPE_CHECKING, Any
 
 from catkinpy.ros.daemon.address import PROTOCOL
-from catkinpy.ros.graph.live import POLL, Graph, Snapshot
+from catkinpy.ros.daemon.seats import Memo, Seats
+from catkinpy.ros.graph.live import Graph
 
 if TYPE_CHECKING:
     from catkinpy.errors import CatkinpyError
@@ -72,12 +73,6 @@ JOIN_WAIT = 10.0
 
 class ClientGone(Exception):
     """The client closed its end (it ended, or was killed)."""
-
-
-class Memo(Protocol):
-    """Where the daemon keeps the key of the last settled graph it saw."""
-
-    last_key: tuple[object, ...] | None
 
 
 class Channel:
@@ -149,54 +144,6 @@ class Channel:
             pass
 
 
-class SessionGraph(Graph):
-    """A node of the daemon's own, for one job: the daemon's participant
-    (its discovery long done), its own executor, and the client watched
-    whenever the job waits."""
-
-    def __init__(self, daemon_graph: Graph, name: str, channel: Channel, memo: Memo) -> None:
-        super().__init__("daemon", context=daemon_graph.context, name=name,
-                         joined=daemon_graph.started)  # fmt: skip
-        self.in_daemon = True
-        self.channel = channel
-        self.memo = memo
-
-    def checkpoint(self) -> None:
-        self.channel.check()
-
-    def spin(self, seconds: float) -> None:
-        end = time.monotonic() + seconds
-        while True:
-            self.checkpoint()
-            left = end - time.monotonic()
-            self.executor.spin_once(timeout_sec=max(0.0, min(POLL, left)))
-            if left <= 0:
-                return
-
-    def wait_until(self, condition: Callable[[], object], timeout: float | None) -> bool:
-        def checked() -> object:
-            self.checkpoint()
-            return condition()
-
-        return super().wait_until(checked, timeout)
-
-    def settle(self, quiet: float | None = None, minimum: float | None = None,
-               deadline: float | None = None, asked: float | None = None) -> Snapshot:
-        """The daemon's graph at once when it is complete and what the
-        daemon last saw settle; else settled as a CLI would (counted from
-        now, not from when the daemon joined)."""
-        complete = self.names_complete()
-        snapshot = self.snapshot()
-        if complete and snapshot.key() == self.memo.last_key:
-            return snapshot
-        options = {key: value for key, value in
-                   (("quiet", quiet), ("minimum", minimum), ("deadline", deadline))
-                   if value is not None}  # fmt: skip
-        settled = super().settle(**options, asked=time.monotonic() if asked is None else asked)
-        self.memo.last_key = settled.key()
-        return settled
-
-
 def error_frame(error: CatkinpyError) -> dict[str, Any]:
     return {"end": "error", "error": {
         "kind": type(error).__name__, "message": error.message, "hint": error.hint,
@@ -213,6 +160,7 @@ class Sessions:
         self.active = 0
         self.started = 0
         self.served = 0  # jobs that ran here to their end (not left to their client)
+        self.seats = Seats(self.lock, memo)
 
     def serve(self, conn: socket.socket, message: Mapping[str, Any],
               graph: Callable[[], Graph | None]) -> None:  # fmt: skip
@@ -242,13 +190,12 @@ class Sessions:
                 return
             self.active += 1
             self.started += 1
-            name = f"_catkinpy_daemon_{os.getpid()}_{self.started}"
         try:
             channel.send({"accepted": True})
             with installed_types_only():
                 plan = prepare(args, channel)
                 if plan is not NOTHING:
-                    self._run(daemon_graph, name, channel, run, plan)
+                    self._run(daemon_graph, channel, run, plan)
             self.served += 1
             channel.end({"end": "ok"})
         except ClientGone:
@@ -270,12 +217,10 @@ class Sessions:
             with self.lock:
                 self.active -= 1
 
-    def _run(self, daemon_graph: Graph, name: str, channel: Channel,
+    def _run(self, daemon_graph: Graph, channel: Channel,
              run: Callable[[Graph, Any, Any], None], plan: Any) -> None:  # fmt: skip
-        with self.lock:
-            session = SessionGraph(daemon_graph, name, channel, self.memo)
+        seat = self.seats.take(daemon_graph, channel)
         try:
-            run(session, plan, channel)
+            run(seat, plan, channel)
         finally:
-            with self.lock:
-                session.close()
+            self.seats.give_back(seat)

@@ -368,6 +368,15 @@ class Graph:
         """Seconds since the command began (what its timeouts count)."""
         return time.monotonic() - self.command_started
 
+    def service_client(self, srv_type: Any, service: str) -> Any:
+        """A client of `service` for this command (the graph daemon keeps
+        them from one job to the next: daemon/seats.py)."""
+        return self.node.create_client(srv_type, service)
+
+    def release_client(self, client: Any) -> None:
+        """Done with a client of service_client()."""
+        self.node.destroy_client(client)
+
     def checkpoint(self) -> None:
         """Called by loops that wait without spinning through `spin` or
         `wait_until` (a daemon's graph looks at its client there)."""

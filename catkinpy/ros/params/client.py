@@ -96,7 +96,7 @@ class ParamClient:
         for node, suffix, _request in requests:
             service = f"{node.rstrip('/')}/{suffix}"
             if service not in self._clients:
-                self._clients[service] = self.graph.node.create_client(kinds[suffix], service)
+                self._clients[service] = self.graph.service_client(kinds[suffix], service)
             clients.append((service, self._clients[service]))
         timeout = BULK_TIMEOUT if tolerant else CALL_TIMEOUT
         self.graph.wait_until(lambda: all(c.service_is_ready() for _s, c in clients), timeout)

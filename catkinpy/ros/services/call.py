@@ -23,7 +23,7 @@ def call(
     """The response of `service` to `request`; RosError on timeout, or as
     soon as `abandon()` is true (e.g. the server's process ended)."""
     give_up = abandon or (lambda: False)
-    client = graph.node.create_client(srv_type, service)
+    client = graph.service_client(srv_type, service)
     try:
         if not graph.wait_until(lambda: client.service_is_ready() or give_up(), timeout) or (
             not client.service_is_ready()
@@ -50,7 +50,7 @@ def call(
             )
         return future.result()
     finally:
-        graph.node.destroy_client(client)
+        graph.release_client(client)
 
 
 def _service_type(graph: Graph, name: str) -> tuple[str, str]:
@@ -88,7 +88,7 @@ def ping(graph: Graph, node: str, timeout: float = 3.0) -> float:
     from rcl_interfaces.srv import GetParameters
 
     service = node.rstrip("/") + "/get_parameters"
-    client = graph.node.create_client(GetParameters, service)
+    client = graph.service_client(GetParameters, service)
     try:
         if not graph.wait_until(client.service_is_ready, timeout):
             raise RosError(
@@ -101,4 +101,4 @@ def ping(graph: Graph, node: str, timeout: float = 3.0) -> float:
             raise RosError(f"connection to [{node}] timed out")
         return (time.perf_counter() - start) * 1000.0
     finally:
-        graph.node.destroy_client(client)
+        graph.release_client(client)

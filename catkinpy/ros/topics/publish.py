@@ -113,7 +113,14 @@ def _wait_for_subscribers(graph: Graph, publisher: Any, topic: str, wait: float)
         return sum(1 for i in graph.node.get_subscriptions_info_by_topic(name)
                    if i.node_name != graph.node.get_name())
 
-    graph.wait_until(lambda: publisher.get_subscription_count() >= max(1, expected()), wait)
+    # A command that has just joined may not know every subscriber yet: it
+    # waits for one at least. The daemon's complete graph knows them all;
+    # with none there, waiting would only delay `pub -1` by `wait`.
+    known = graph.in_daemon and graph.names_complete()
+    graph.wait_until(
+        lambda: publisher.get_subscription_count() >= (expected() if known else max(1, expected())),
+        wait,
+    )
 
 
 def _paced(
