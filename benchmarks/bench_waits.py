@@ -83,9 +83,11 @@ def _hint_delay(env: dict[str, str], cwd: Path) -> float:
 
 
 def _row(name: str, values: Sequence[float], median_limit: float | None,
-         max_limit: float | None, ros1: str) -> list[Result]:  # fmt: skip
+         max_limit: float | None, ros1: str,
+         ros1_seconds: float | None = None) -> list[Result]:  # fmt: skip
     median, worst = statistics.median(values), max(values)
-    note = f"max {worst:.3f} s over {len(values)}; ROS 1: {ros1 or 'not measured'}"
+    versus = f" (catkinpy {median / ros1_seconds:.2f}x)" if ros1_seconds else ""
+    note = f"max {worst:.3f} s over {len(values)}; ROS 1: {ros1 or 'not measured'}{versus}"
     rows = [Result(f"{name} (median)", median, limit=median_limit, note=note)]
     if max_limit is not None:
         rows.append(Result(f"{name} (max)", worst, limit=max_limit,
@@ -112,7 +114,7 @@ def _verbs(ws: Path, env: dict[str, str], repeat: int) -> list[Result]:
             times = [_timed(argv, env, ws) for _ in range(repeat)]
             quoted = f"{ros1_what} {ros1:.2f} s" if ros1 is not None else ros1_what
             strict = name.startswith(("topic echo", "service call"))
-            results += _row(name, times, 0.3, 0.5 if strict else None, quoted)
+            results += _row(name, times, 0.3, 0.5 if strict else None, quoted, ros1)
         hints = [_hint_delay(env, ws) for _ in range(repeat)]
         results += _row("echo of a missing topic: hint", hints, 0.3, None,
                         "rostopic warns at once (10 s here before the daemon knew)")
