@@ -218,10 +218,13 @@ class Graph:
     # ------------------------------------------------------------ queries
 
     def snapshot(self) -> Snapshot:
-        prefixes = self.node_prefixes()
+        held = self.participants_by_node()
         # Nodes of killed processes (see names_complete) and leftovers (ghosts.py).
-        gone = {n for n, p in prefixes.items() if p in self.ended}
-        gone |= self.ghosts.ghosts(self._node_names(), set(prefixes))
+        # A name is gone only when every participant holding it has ended: a
+        # node restarted under its name after a SIGKILL is the same name in a
+        # new participant while the dead one's endpoints wait out their lease.
+        gone = {n for n, held_by in held.items() if held_by <= self.ended}
+        gone |= self.ghosts.ghosts(self._node_names(), set(held))
         nodes = tuple(
             sorted(
                 fqn
@@ -318,13 +321,24 @@ class Graph:
     def _node_names(self) -> list[str]:
         return [_fqn(n, ns) for n, ns in self.node.get_node_names_and_namespaces()]
 
-    def node_prefixes(self) -> dict[str, GuidPrefix]:
-        """Each node's participant GUID prefix, from the /parameter_events and
-        /rosout publishers every node has (this process's own node included)."""
-        prefixes: dict[str, GuidPrefix] = {}
+    def participants_by_node(self) -> dict[str, set[GuidPrefix]]:
+        """Each node name's participants (more than one: two nodes of one
+        name, or a node restarted while its dead predecessor is still known)."""
+        held: dict[str, set[GuidPrefix]] = {}
         for topic in GUID_TOPICS:
             for info in self.node.get_publishers_info_by_topic(topic):
-                prefixes.setdefault(_fqn(info.node_name, info.node_namespace), _prefix(info))
+                held.setdefault(_fqn(info.node_name, info.node_namespace), set()).add(_prefix(info))
+        return held
+
+    def node_prefixes(self) -> dict[str, GuidPrefix]:
+        """Each node's participant GUID prefix, from the /parameter_events and
+        /rosout publishers every node has (this process's own node included).
+        Of several participants holding a name, one that has not ended (a
+        node restarted after a SIGKILL is its new process, not the dead one)."""
+        prefixes: dict[str, GuidPrefix] = {}
+        for name, held_by in self.participants_by_node().items():
+            live = [p for p in held_by if p not in self.ended] or list(held_by)
+            prefixes[name] = min(live, key=lambda prefix: prefix.hex())
         return prefixes
 
     def node_interfaces(self, fqn: str) -> NodeInterfaces:
