@@ -196,9 +196,11 @@ def main(argv: list[str] | None = None) -> int:
     if done:
         return 0
     killed = sweep(sessions, processes)
-    from catkinpy.ros.dds.shm import remove_ownerless
+    from catkinpy.ros.dds.shm import remove_ownerless_at_last
 
-    removed = remove_ownerless()
+    # The launch may have been killed just after a node started: its files
+    # can be too young to judge at the first look.
+    removed = remove_ownerless_at_last()
     _log(args.log, f"[watchdog] the launch (pid {args.parent}) ended without stopping its "
                    f"processes: killed {killed}, removed {removed.segments} shared-memory "
                    f"segments and {removed.ports} ports ({removed.bytes} bytes)")  # fmt: skip

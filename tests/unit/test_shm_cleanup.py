@@ -158,6 +158,14 @@ def test_young_files_wait_and_are_counted(shm: Path) -> None:
     assert remove_ownerless(shm) == Removed(segments=1, ports=1, bytes=young.bytes + 8192)
 
 
+def test_a_last_look_waits_for_young_files_and_judges_them(shm: Path) -> None:
+    # A launch killed just after its node started: the watchdog's only look.
+    make(shm, SEGMENT, SEGMENT + "_el")
+    removed = shm_rules.remove_ownerless_at_last(shm)
+    assert removed.segments == 1 and removed.waiting == 0
+    assert names(shm) == set()
+
+
 def test_a_port_of_a_domain_with_a_participant_here_stays(shm: Path) -> None:
     make(shm, PORT, PORT + "_el", f"sem.{PORT}_mutex")  # port 7411: domain 0
     assert remove_ownerless(shm, busy_domains=frozenset({0})) == Removed()

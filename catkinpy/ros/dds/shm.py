@@ -49,7 +49,7 @@ import re
 import stat
 import time
 from contextlib import suppress
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 from catkinpy.ros.dds import procfs
@@ -198,6 +198,18 @@ def _unlink(paths: list[Path], remove: bool = True) -> int:
                 path.unlink()
             freed += status.st_blocks * 512
     return freed
+
+
+def remove_ownerless_at_last(shm_dir: Path = SHM_DIR) -> Removed:
+    """remove_ownerless for a last look (nothing will look later: a launch's
+    watchdog after the launch was killed): files too young to judge are
+    waited for, SETTLE seconds, and judged once more."""
+    first = remove_ownerless(shm_dir)
+    if not first.waiting:
+        return first
+    time.sleep(SETTLE)
+    second = remove_ownerless(shm_dir)
+    return replace(first + second, waiting=second.waiting)
 
 
 def _remove_segment(
