@@ -173,7 +173,9 @@ def test_no_browser_opens_none(page: Any, system: System, tmp_path: Path) -> Non
     viewer, url, _port = start_command(system, ["image_view", "--no-browser"], env=env)
     try:
         page.goto(url)
-        # No TOPIC: the first image topic.
+        # No TOPIC: the first image topic (of the graph once discovered).
+        wait_for(lambda: page.input_value("#image-topic") == "/camera/rgb/image_raw", 30,
+                 what="/camera/rgb/image_raw chosen")  # fmt: skip
         wait_for(lambda: stats(page, "image")["shown"] >= 3, 30, what="3 frames shown")
         assert page.input_value("#image-topic") == "/camera/rgb/image_raw"
     finally:

@@ -9,6 +9,8 @@
   let waiting = null;       // a frame that came while the last one was decoding
   const shownAt = [];       // display times of the last frames (for the fps figure)
   const stats = catkinpy.stats.image = { shown: 0, latencies: [], header: null };
+  const AUTO_SETTLE_MS = 2000;
+  let autoChosenAt = null;  // when the page chose the topic itself (none was asked for)
 
   function choose(name) {
     topic = name;
@@ -56,7 +58,14 @@
     if (names.join("\n") !== topics.join("\n")) {
       picker.replaceChildren(...topics.map((name) => new Option(name, name)));
     }
-    if (!topic && topics.length) choose(topics[0]);
+    // No topic asked for: the first image topic. The first lists can be
+    // short of topics still being discovered, so for AUTO_SETTLE_MS the
+    // choice follows the list's first (a choice of the user's is kept).
+    const settling = autoChosenAt !== null && Date.now() - autoChosenAt < AUTO_SETTLE_MS;
+    if (topics.length && (!topic || (settling && topics[0] !== topic))) {
+      if (autoChosenAt === null) autoChosenAt = Date.now();
+      choose(topics[0]);
+    }
     picker.value = topic;
   }
 
@@ -82,7 +91,7 @@
     image = document.getElementById("image");
     picker = document.getElementById("image-topic");
     info = document.getElementById("image-info");
-    picker.addEventListener("change", () => choose(picker.value));
+    picker.addEventListener("change", () => { autoChosenAt = -Infinity; choose(picker.value); });
     document.getElementById("image-save").addEventListener("click", save);
   });
 })();
