@@ -8,7 +8,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 JOBS ?= 2
 
-.PHONY: install demo test lint bench clean screenshots which-python
+.PHONY: install bytecode demo test lint bench clean screenshots which-python
 
 install: $(STAMP)
 
@@ -19,22 +19,28 @@ $(STAMP): pyproject.toml
 		| { grep -v 'is ignored: it is neither a file nor a directory' || true; }
 	@touch $(STAMP)
 
+# catkinpy's own bytecode, written ahead: an environment with PYTHONDONTWRITEBYTECODE=1 (this
+# project's CI machine has it) otherwise compiles every imported catkinpy module again in every
+# command and node process (~40 ms of each `catkinpy --help`). Only stale files are compiled.
+bytecode: install
+	@$(BIN)/python -m compileall -q catkinpy
+
 # The interpreter `make install` would make .venv from (or why there is none).
 which-python:
 	@$(SHELL) tools/wheel-python.sh pick $(PYTHON)
 
-demo: install
+demo: bytecode
 	$(BIN)/python -m catkinpy.demo
 
 # Lint first: CI runs exactly this target, so ruff and mypy --strict are checked there too.
-test: install lint
+test: bytecode lint
 	$(BIN)/python -m pytest -n $(JOBS) --timeout=300 tests
 
 lint: install
 	$(BIN)/ruff check .
 	$(BIN)/mypy
 
-bench: install
+bench: bytecode
 	$(BIN)/python -m benchmarks
 
 clean:
