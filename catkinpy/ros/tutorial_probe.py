@@ -88,14 +88,14 @@ class Probe:
 
     def _wait(self, condition: Callable[[], object], request: dict[str, Any]) -> bool:
         """Spin until `condition()`, the request's timeout, or the end of its pid."""
-        self.graph.wait_until(lambda: condition() or _ended(request), _timeout(request))
+        self.graph.wait_until(lambda: condition() or request_ended(request), _timeout(request))
         return bool(condition())
 
     def wait_node(self, request: dict[str, Any]) -> dict[str, Any]:
         name = request["name"]
         found = self._wait(lambda: name in self.nodes(), request)
         return {"ok": found, "nodes": self.nodes(), "error": None if found else "not found",
-                "ended": _ended(request)}  # fmt: skip
+                "ended": request_ended(request)}  # fmt: skip
 
     def node_endpoints(self, request: dict[str, Any]) -> dict[str, Any]:
         namespace, _, base = str(request["name"]).rpartition("/")
@@ -145,7 +145,7 @@ class Probe:
         if not got:
             topics = self.graph.snapshot().topics
             return {"ok": False, "error": "no message", "topics": topics,
-                    "ended": _ended(request)}  # fmt: skip
+                    "ended": request_ended(request)}  # fmt: skip
         answer: dict[str, Any] = {"ok": True, "message": _scalars(received[0]),
                                   "count": len(received)}  # fmt: skip
         if camera:
@@ -207,12 +207,12 @@ class Probe:
         try:
             reply = call(
                 self.graph, request["name"], srv, srv.Request(), _timeout(request),
-                abandon=lambda: _ended(request),
+                abandon=lambda: request_ended(request),
             )  # fmt: skip
         except RosError as error:
             services = self.graph.snapshot().services
             return {"ok": False, "error": error.message, "services": services,
-                    "ended": _ended(request)}  # fmt: skip
+                    "ended": request_ended(request)}  # fmt: skip
         return {"ok": True, "response": _scalars(reply)}
 
     def ping(self, request: dict[str, Any]) -> dict[str, Any]:
@@ -269,14 +269,14 @@ class Probe:
 
         self._wait(done, request)
         return {"ok": True, "saves": saves, "start": start, "frames": frames[0],
-                "before": len(before), "ended": _ended(request)}  # fmt: skip
+                "before": len(before), "ended": request_ended(request)}  # fmt: skip
 
 
 def _timeout(request: dict[str, Any]) -> float:
     return float(request.get("timeout", 5.0))
 
 
-def _ended(request: dict[str, Any]) -> bool:
+def request_ended(request: dict[str, Any]) -> bool:
     """Whether the request's "pid" (when it has one) has ended."""
     from catkinpy.ros.dds.procfs import alive
 

@@ -64,7 +64,7 @@ def robot_settles(probe: Probe, request: dict[str, Any]) -> dict[str, Any]:
     from geometry_msgs.msg import Twist
     from nav_msgs.msg import Odometry
 
-    from catkinpy.ros.tutorial_probe import _ended
+    from catkinpy.ros.tutorial_probe import request_ended
 
     listened = Listened(time.monotonic())
     quiet = float(request.get("quiet", 2.0))
@@ -86,7 +86,7 @@ def robot_settles(probe: Probe, request: dict[str, Any]) -> dict[str, Any]:
         "motions": listened.motions,
         "since_motion": None if listened.last_motion is None else now - listened.last_motion,
         "odom": listened.odom is not None,
-        "ended": _ended(request),
+        "ended": request_ended(request),
     }
     if listened.odom is not None:
         pose = listened.odom.pose.pose

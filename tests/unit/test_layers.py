@@ -43,6 +43,28 @@ def test_only_the_cli_imports_the_cli() -> None:
     assert reaching == []
 
 
+def _private_imports(path: Path) -> list[str]:
+    """`from catkinpy.x import _name`: a private name of another catkinpy module."""
+    return [
+        f"{node.module}.{alias.name}"
+        for node in ast.walk(ast.parse(path.read_text(encoding="utf-8")))
+        if isinstance(node, ast.ImportFrom) and (node.module or "").startswith("catkinpy")
+        for alias in node.names
+        if alias.name.startswith("_") and not alias.name.startswith("__")
+    ]
+
+
+def test_no_module_imports_another_modules_private_names() -> None:
+    found = {str(p.relative_to(REPO)): _private_imports(p) for p in PACKAGE.rglob("*.py")}
+    assert {f: names for f, names in found.items() if names} == {}
+
+
+def test_the_check_sees_a_private_import(tmp_path: Path) -> None:
+    module = tmp_path / "m.py"
+    module.write_text("def f():\n    from catkinpy.ros.topics.hz import _reports, reports\n")
+    assert _private_imports(module) == ["catkinpy.ros.topics.hz._reports"]
+
+
 def test_the_check_sees_an_upward_import(tmp_path: Path) -> None:
     module = tmp_path / "m.py"
     module.write_text("def f():\n    from catkinpy.launch.evaluator import Walker\n")

@@ -19,7 +19,7 @@ from typing import Any
 from catkinpy.errors import RosError
 from catkinpy.ros.graph.live import Graph
 from catkinpy.ros.messages.catalog import message_class, ros1_type_name
-from catkinpy.ros.topics.hz import _reports, _subscribe_raw
+from catkinpy.ros.topics.hz import reports, subscribe_raw
 
 HEADER_TYPE = "std_msgs/Header"
 _LITTLE = (0x00, 0x01)  # CDR_LE / PL_CDR_LE encapsulation ids
@@ -92,8 +92,8 @@ def delay(
     _, ros2_type = wait_for_publisher(graph, name, timeout, on_waiting)
     read_stamp = stamp_reader(message_class(ros2_type), ros2_type)
     stats = DelayStats(window if window > 0 else 50000)
-    topic = _subscribe_raw(
+    topic = subscribe_raw(
         graph, name, timeout, on_waiting, lambda data, now: stats.add(now - read_stamp(data))
     )
     on_subscribed(f"subscribed to [{topic}]")
-    yield from _reports(graph, stats.report)
+    yield from reports(graph, stats.report)

@@ -87,7 +87,7 @@ class BwStats:
         return f"average: {bw}/s\n\tmean: {mean} min: {low} max: {high} window: {n}"
 
 
-def _subscribe_raw(
+def subscribe_raw(
     graph: Graph, name: str, timeout: float | None, on_waiting: Callable[[str], None],
     callback: Callable[[bytes, float], None], *, filter_expr: str | None = None,
     wall_time: bool = False,
@@ -119,7 +119,9 @@ def _subscribe_raw(
     return topic
 
 
-def _reports(graph: Graph, produce: Callable[[], str | None]) -> Iterator[str]:
+def reports(graph: Graph, produce: Callable[[], str | None]) -> Iterator[str]:
+    """Spin `graph` and yield what `produce` says once a REPORT_PERIOD (None:
+    nothing to say yet); the report loop of hz, bw and delay."""
     next_report = time.monotonic() + REPORT_PERIOD
     while True:
         graph.spin(max(0.0, min(0.05, next_report - time.monotonic())))
@@ -137,13 +139,13 @@ def hz(
     stats: HzStats | None = None, filter_expr: str | None = None, wall_time: bool = False,
 ) -> Iterator[str]:
     """Yield rostopic's rate block every second, forever; --filter and
-    --wall-time as in _subscribe_raw."""
+    --wall-time as in subscribe_raw."""
     stats = stats or HzStats(window if window > 0 else 50000)
     kept = stats
-    topic = _subscribe_raw(graph, name, timeout, on_waiting, lambda _d, t: kept.add(t),
+    topic = subscribe_raw(graph, name, timeout, on_waiting, lambda _d, t: kept.add(t),
                            filter_expr=filter_expr, wall_time=wall_time)  # fmt: skip
     on_subscribed(f"subscribed to [{topic}]")
-    yield from _reports(graph, stats.report)
+    yield from reports(graph, stats.report)
 
 
 def bw(
@@ -153,6 +155,6 @@ def bw(
 ) -> Iterator[str]:
     """Yield rostopic's bandwidth block every second, forever."""
     stats = BwStats(window if window > 0 else 100)
-    topic = _subscribe_raw(graph, name, timeout, on_waiting, lambda d, t: stats.add(t, len(d)))
+    topic = subscribe_raw(graph, name, timeout, on_waiting, lambda d, t: stats.add(t, len(d)))
     on_subscribed(f"subscribed to [{topic}]")
-    yield from _reports(graph, lambda: stats.report(time.time()))
+    yield from reports(graph, lambda: stats.report(time.time()))
