@@ -53,6 +53,7 @@ def run(make_node: Callable[[], Node], program: str) -> NoReturn:
     until Ctrl-C or SIGTERM (exit 0). A NodeConfigError or bad arguments
     print one line on stderr and exit 1."""
     import rclpy
+    from rclpy.exceptions import NotInitializedException
     from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
     from rclpy.utilities import ok
 
@@ -100,9 +101,11 @@ def run(make_node: Callable[[], Node], program: str) -> NoReturn:
         sys.exit(1)
     except ExternalShutdownException:
         pass
-    except RuntimeError:
-        # A stop signal while the node is being created (or publishes) fails
-        # that ROS call with an RCLError ("context is not valid"): a quiet end.
+    except (NotInitializedException, RuntimeError):
+        # A stop signal just after rclpy.init makes rclpy refuse to create the
+        # node (NotInitializedException); one while the node is being created
+        # (or publishes) fails that ROS call with an RCLError ("context is not
+        # valid"): a quiet end either way.
         if ok():
             raise
     finally:
