@@ -29,6 +29,7 @@ from __future__ import annotations
 
 import json
 import os
+import struct
 import sys
 import time
 from collections import deque
@@ -228,23 +229,29 @@ class Probe:
     def _frame_counter(self, topic: str) -> list[int]:
         """A count of the images on `topic`, kept from its first use on (a
         subscription made per request would miss the frames while it is
-        being matched)."""
+        being matched). The images are taken serialized and only their
+        header is read: converting each 900 KB frame to Python made the
+        probe fall behind the camera on a busy machine and lose frames from
+        the camera's 10-deep queue (87 counted where the node had counted
+        100+, once in a full run)."""
         from catkinpy.ros.messages.catalog import message_class
+        from catkinpy.ros.messages.cdr_header import header_frame_id, header_stamp
 
         if topic not in self.frame_counts:
             count = [0]
             headers: deque[tuple[tuple[int, int], str]] = deque(maxlen=FRAMES_KEPT)
             self.frame_headers[topic] = headers
 
-            def counted(message: Any) -> None:
+            def counted(data: bytes) -> None:
                 count[0] += 1
-                stamp = _stamp(message)
-                if stamp is not None:
-                    headers.append((stamp, str(message.header.frame_id)))
+                try:
+                    headers.append((header_stamp(data), header_frame_id(data)))
+                except (ValueError, struct.error):
+                    pass  # no header: counted, never matched against a node's
 
             # Deep enough that frames arriving between two requests wait to be counted.
             self.node.create_subscription(
-                message_class("sensor_msgs/msg/Image"), topic, counted, 100
+                message_class("sensor_msgs/msg/Image"), topic, counted, 100, raw=True
             )
             self.frame_counts[topic] = count
         return self.frame_counts[topic]

@@ -11,7 +11,6 @@ encapsulation header; another is deserialized to reach `header.stamp`.
 from __future__ import annotations
 
 import math
-import struct
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 from typing import Any
@@ -19,10 +18,10 @@ from typing import Any
 from catkinpy.errors import RosError
 from catkinpy.ros.graph.live import Graph
 from catkinpy.ros.messages.catalog import message_class, ros1_type_name
+from catkinpy.ros.messages.cdr_header import header_stamp
 from catkinpy.ros.topics.hz import reports, subscribe_raw
 
 HEADER_TYPE = "std_msgs/Header"
-_LITTLE = (0x00, 0x01)  # CDR_LE / PL_CDR_LE encapsulation ids
 
 
 @dataclass
@@ -67,8 +66,7 @@ def stamp_reader(cls: Any, ros2_type: str) -> Callable[[bytes], float]:
         )
     if next(iter(fields)) == "header":
         def from_bytes(data: bytes) -> float:
-            order = "<" if data[:2] == bytes(_LITTLE) else ">"
-            sec, nanosec = struct.unpack_from(f"{order}iI", data, 4)
+            sec, nanosec = header_stamp(data)
             return float(sec + nanosec / 1e9)
 
         return from_bytes
