@@ -52,6 +52,28 @@ def test_saves_every_frame_with_the_default_name(
     assert_quiet_exit(saver, signal.SIGTERM)
 
 
+def _maps_pillow(pid: int) -> bool:
+    """Whether process `pid` has Pillow's C core loaded."""
+    try:
+        maps = Path(f"/proc/{pid}/maps").read_text()
+    except OSError:
+        return False
+    return "PIL/_imaging." in maps
+
+
+def test_pillow_is_loaded_before_the_first_save_is_asked_for(
+    procs: ProcessGroup, graph: GraphProbe, tmp_path: Path
+) -> None:
+    # Not inside the first save: a save that paid for Pillow came up to 0.5 s
+    # later than asked on a busy machine, and the tutorial's check of the frames
+    # between two saves counted 83-89 for the node's 100+.
+    fmt = str(tmp_path / "shots" / "image%04d.%s")
+    saver = procs.start(saver_argv(save_all_image=False, filename_format=fmt))
+    graph.wait_for_node("/image_saver")
+    wait_for(lambda: _maps_pillow(saver.pid), 20.0, what="image_saver to load Pillow")
+    assert not (tmp_path / "shots").exists()
+
+
 def test_without_save_all_image_each_save_call_saves_the_next_frame(
     procs: ProcessGroup, graph: GraphProbe, tmp_path: Path
 ) -> None:

@@ -28,6 +28,7 @@ reported once and the node keeps running.
 
 from catkinpy.bundled import node_support  # noqa: I001 (first: quiet signals while loading)
 
+import threading
 import time
 from pathlib import Path
 from typing import Any
@@ -92,6 +93,11 @@ class ImageSaver(Node):
         )
         self.save_service = self.create_service(Empty, "~/save", self.save_callback)
         node_support.on_parameter_change(self, DEFAULTS, self.reconfigure)
+        # Pillow and its writers load now, beside the spinning node, not inside
+        # the first save (0.1 s of CPU, 0.5 s on a busy machine): a first save
+        # that paid for them came that much later than asked, and a tutorial
+        # check measuring the frames between two saves saw 83-89 for 100+.
+        threading.Thread(target=_load_pillow, name="load-pillow", daemon=True).start()
 
     def save_callback(self, request: Empty.Request, response: Empty.Response) -> Empty.Response:
         self.save_requested = True
@@ -170,6 +176,13 @@ def check_settings(filename_format: str, encoding: str) -> None:
         file_format_of(format_filename(filename_format, 0))
     except ValueError as error:
         raise node_support.NodeConfigError(str(error)) from None
+
+
+
+def _load_pillow() -> None:
+    from PIL import Image as PillowImage
+
+    PillowImage.preinit()  # the JPEG and PNG writers among them
 
 
 def main() -> None:
