@@ -28,6 +28,13 @@ from catkinpy.ros.params.values import to_python
 from catkinpy.suggest import suggestion
 
 CALL_TIMEOUT = 3.0
+# A request unanswered this long (s after the first send) is sent again. A
+# server answers only a client whose response reader it has discovered, and
+# rmw_fastrtps drops the answer after waiting 100 ms for that: a client made
+# for this call, on a busy machine, can lose its first answer for good
+# (`param get` of a plain ROS 2 camera failed so, once in a full test run).
+# The parameter services are idempotent: a request twice is the same request.
+RESEND_AFTER = (0.5, 1.5)
 NODE_WAIT = 2.5
 # Asking many nodes at once: one that does not answer by then is skipped.
 BULK_TIMEOUT = 1.5
@@ -106,14 +113,17 @@ class ParamClient:
                 f"no answer from {', '.join(late)} within {timeout:.0f} s",
                 hint="the node may have stopped: catkinpy node list",
             )
-        futures = [
-            c.call_async(r) if c.service_is_ready() else None
+        sends = [
+            [c.call_async(r)] if c.service_is_ready() else []
             for (_s, c), (_n, _x, r) in zip(clients, requests, strict=True)
         ]
-        pending = [f for f in futures if f is not None]
-        self.graph.wait_until(lambda: all(f.done() for f in pending), timeout)
+        wait_for_answers(self.graph, clients, requests, sends, timeout)
         results = []
-        for (node, _x, _r), future in zip(requests, futures, strict=True):
+        for (node, _x, _r), sent in zip(requests, sends, strict=True):
+            future = next((f for f in sent if f.done()), sent[0] if sent else None)
+            for other in sent:
+                if other is not future:
+                    other.cancel()  # its answer, if it comes, is dropped
             if future is not None and future.done():
                 results.append(future.result())
                 continue
@@ -309,3 +319,26 @@ class ParamClient:
                 f"node [{target.node}] refused to delete [{target.param}]: {result.reason}",
                 hint=hint,
             )
+
+
+def wait_for_answers(
+    graph: Any, clients: list[tuple[str, Any]], requests: list[tuple[str, str, Any]],
+    sends: list[list[Any]], timeout: float,
+) -> None:  # fmt: skip
+    """Spin `graph` until every request sent (each `sends` entry: the futures
+    of one request) has an answer or `timeout` passes, sending an unanswered
+    one again at each RESEND_AFTER."""
+    import time
+
+    start = time.monotonic()
+
+    def answered() -> bool:
+        return all(any(f.done() for f in sent) for sent in sends if sent)
+
+    for until in (*[t for t in RESEND_AFTER if t < timeout], timeout):
+        left = start + until - time.monotonic()
+        if graph.wait_until(answered, max(0.0, left)) or until >= timeout:
+            return
+        for (_s, client), (_n, _x, request), sent in zip(clients, requests, sends, strict=True):
+            if sent and not any(f.done() for f in sent):
+                sent.append(client.call_async(request))
