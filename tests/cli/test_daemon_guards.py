@@ -6,6 +6,7 @@ a daemon that floods or trickles its replies (issue 19 item 18)."""
 from __future__ import annotations
 
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -63,6 +64,14 @@ def test_a_client_killed_mid_echo_leaves_nothing_behind(
     wait_for(lambda: _status(ros_env)["jobs"] == 0, 5, what="no job left")
     graph.wait_for_condition(lambda: not _daemon_subscriptions(graph, "/counter"), 10,
                              "no daemon subscription left")  # fmt: skip
+    # The daemon's log tells the lost client from a bug, and why the daemon ended.
+    assert catkinpy(ros_env, "daemon", "stop").code == 0
+    domain = ros_env["ROS_DOMAIN_ID"]
+    log = Path(ros_env["ROS_HOME"]) / "log" / f"catkinpy_graph_daemon-{domain}.log"
+    lines = log.read_text().splitlines()
+    assert [line for line in lines if "job topic_echo: its client left" in line], lines
+    assert re.search(r"\] ends: asked to stop \(by process \d+\)$", lines[-1]), lines
+    assert "Traceback" not in log.read_text()
 
 
 def test_many_clients_at_once(

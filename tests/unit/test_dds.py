@@ -11,7 +11,7 @@ from collections.abc import Iterator
 
 import pytest
 
-from catkinpy.ros.dds import procfs
+from catkinpy.ros.dds import participants, procfs
 from catkinpy.ros.dds.guid import GuidPrefix
 from catkinpy.ros.dds.participants import (
     domain_ports,
@@ -73,6 +73,34 @@ def test_a_bound_metatraffic_port_counts_as_a_participant(domain: int) -> None:
         assert domain_socket_inodes(domain) == {inode}
         assert inode in (procfs.socket_inodes(os.getpid()) or set())
     assert local_participants(domain) == 0
+
+
+def test_in_the_ephemeral_range_a_port_counts_only_with_its_pair(
+    domain: int, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """Linux hands ports of that range to any socket bound to port 0: a stray
+    one on a metatraffic port made domain 101 look a participant short, and
+    each `node list` waited out its deadline. As if the test's domain lay
+    there (domains from 101 up do)."""
+    ports = domain_ports(domain)
+    monkeypatch.setattr(participants, "ephemeral_ports", lambda: ports)
+    port = metatraffic_unicast_ports(domain)[3]
+    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as stray:
+        stray.bind(("127.0.0.1", port))
+        assert local_participants(domain) == 0
+        assert domain_socket_inodes(domain) == set()
+        assert domain not in (participants.participants_by_domain() or {})
+        with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as user:
+            user.bind(("127.0.0.1", port + 1))  # a participant binds both
+            assert local_participants(domain) == 1
+            assert len(domain_socket_inodes(domain) or ()) == 2
+            assert (participants.participants_by_domain() or {}).get(domain) == 1
+
+
+def test_the_ephemeral_range_is_the_kernel_s() -> None:
+    low, high = (int(word) for word in
+                 open("/proc/sys/net/ipv4/ip_local_port_range").read().split())  # fmt: skip
+    assert participants.ephemeral_ports() == range(low, high + 1)
 
 
 def test_proc_knows_this_process() -> None:

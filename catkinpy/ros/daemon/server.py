@@ -38,7 +38,7 @@ from typing import TYPE_CHECKING, Any
 
 from catkinpy.ros.daemon.address import PROTOCOL, DaemonGone, check_folder, lock_path
 from catkinpy.ros.daemon.client import ALONE_TIMEOUT, IDLE_TIMEOUT, FrameReader
-from catkinpy.ros.daemon.session import JOIN_WAIT, Sessions
+from catkinpy.ros.daemon.session import JOIN_WAIT, Sessions, log
 from catkinpy.ros.dds.procfs import peer_credentials
 from catkinpy.ros.dds.shm import remove_ownerless
 from catkinpy.ros.graph.named import DISCOVERY_TOPIC
@@ -212,6 +212,9 @@ class Daemon:
             else:
                 alone_since = None
             if left <= 0:
+                alone = alone_since is not None and now - alone_since >= self.alone_timeout
+                log(f"ends: {'alone in the graph' if alone else 'no request'} for "
+                    f"{self.alone_timeout if alone else self.idle_timeout:g} s")  # fmt: skip
                 return
             watched = [self.sock.fileno(), self.wake_read]
             ready, _, _ = select.select(watched, [], [], min(left, ALONE_CHECK))
@@ -241,7 +244,8 @@ class Daemon:
         """Answer one request (or run one job)."""
         with conn:
             try:
-                if peer_credentials(conn)[1] != os.getuid():
+                peer, uid = peer_credentials(conn)
+                if uid != os.getuid():
                     return
                 # A client that sends nothing, or too much, must not hold on.
                 message = FrameReader(conn, MAX_REQUEST).next(time.monotonic() + REQUEST_TIMEOUT)
@@ -256,6 +260,7 @@ class Daemon:
             except (OSError, ValueError, DaemonGone):
                 return  # the client went away or sent garbage: its problem
         if op == "stop":
+            log(f"ends: asked to stop (by process {peer})")
             self.stopping = True
             os.write(self.wake_write, b"1")
 
@@ -338,10 +343,10 @@ def main(argv: list[str] | None = None) -> int:
         threading.Thread(target=remove_ownerless, daemon=True).start()
         daemon = Daemon(listener.sock, args.address, args.idle_timeout, args.alone_timeout)
         daemon.serve()
-    except Stop:
-        pass
+    except Stop as stop:
+        log(f"ends: {stop}")
     except Exception as error:  # logged for the user's bug report; clients fall back
-        print(f"catkinpy graph daemon ({args.address}): {error!r}", file=sys.stderr)
+        log(f"catkinpy graph daemon ({args.address}): {error!r}")
         return 1
     finally:
         for signum in (signal.SIGTERM, signal.SIGINT, signal.SIGHUP):

@@ -49,6 +49,7 @@ installed_types_only, where every type lookup passes).
 from __future__ import annotations
 
 import json
+import os
 import select
 import socket
 import sys
@@ -69,6 +70,13 @@ HEARTBEAT = 1.0
 CHUNK = 1 << 16
 MAX_SESSIONS = 32
 JOIN_WAIT = 10.0
+
+
+def log(text: str) -> None:
+    """A line in the daemon's log (its stderr, which server.py points at
+    the log file): what a bug report needs to tell a lost job from a bug."""
+    stamp = time.strftime("%Y-%m-%d %H:%M:%S")
+    print(f"{stamp} [{os.getpid()}] {text}", file=sys.stderr, flush=True)
 
 
 class ClientGone(Exception):
@@ -198,8 +206,8 @@ class Sessions:
                     self._run(daemon_graph, channel, run, plan)
             self.served += 1
             channel.end({"end": "ok"})
-        except ClientGone:
-            pass
+        except ClientGone as gone:
+            log(f"job {message.get('verb')}: its client left ({gone})")
         except TypeNotInstalled as error:
             channel.end({"end": "fallback", "reason": str(error)})
         except KeyboardInterrupt:
@@ -210,7 +218,7 @@ class Sessions:
             channel.end(error_frame(error))
         except Exception as error:  # a bug of ours: in the log, and the client's internal error
             self.served += 1
-            print(f"job {message.get('verb')}: {error!r}", file=sys.stderr, flush=True)
+            log(f"job {message.get('verb')}: {error!r}")
             channel.end({"end": "error", "error": {
                 "kind": "internal", "message": f"{type(error).__name__}: {error}"}})
         finally:

@@ -8,11 +8,19 @@ port of its participant i. /proc/net/udp lists every bound socket of this
 machine's network namespace, so counting those ports counts the live
 participants of a domain, catkinpy's own included. A participant that is
 still starting counts as soon as it has bound its ports.
+
+The ports of domains from 101 up reach into Linux's ephemeral range
+(32768-60999 by default), which the kernel hands to any program binding port 0
+(Fast DDS's own sending sockets among them): there a port counts as a
+participant's only with its pair, metatraffic and user unicast (the next
+port), both bound. One stray socket on 32834 made domain 101 look one
+participant short forever, and every `node list` waited out its deadline.
 """
 
 from __future__ import annotations
 
 import os
+from functools import cache
 
 from catkinpy.ros.dds import procfs
 from catkinpy.ros.dds.guid import GuidPrefix
@@ -35,14 +43,45 @@ def metatraffic_unicast_ports(domain_id: int) -> range:
     return range(base + METATRAFFIC_UNICAST_OFFSET, base + DOMAIN_GAIN, PARTICIPANT_GAIN)
 
 
+@cache
+def ephemeral_ports() -> range:
+    """The ports Linux hands to a program that binds port 0
+    (net.ipv4.ip_local_port_range; its default when that cannot be read)."""
+    raw = procfs.read_proc("sys/net/ipv4/ip_local_port_range")
+    try:
+        low, high = (int(word) for word in (raw or b"").split())
+    except ValueError:
+        low, high = 32768, 60999
+    return range(low, high + 1)
+
+
+def is_participant_port(port: int, bound: set[int]) -> bool:
+    """Whether the bound metatraffic unicast port `port` is a participant's:
+    where any program may be given it (the ephemeral range), only with the
+    participant's user unicast port, the next one, bound too."""
+    return port in bound and (port not in ephemeral_ports() or port + 1 in bound)
+
+
+def _participant_ports(domain_id: int, bound: set[int]) -> set[int]:
+    """The ports of `domain_id` that its participants here hold: below the
+    ephemeral range every bound one, within it the pairs of participants."""
+    ports = domain_ports(domain_id)
+    held = {port for port in bound if port in ports and port not in ephemeral_ports()}
+    for port in metatraffic_unicast_ports(domain_id):
+        if port in ephemeral_ports() and is_participant_port(port, bound):
+            held |= {port, port + 1}
+    return held
+
+
 def local_participants(domain_id: int) -> int | None:
     """How many RTPS participants of `domain_id` run on this machine (counted
     by their bound metatraffic unicast ports), or None when unknown."""
     sockets = procfs.udp_sockets()
     if sockets is None:
         return None
-    ports = {port for port, _ in sockets}
-    return sum(1 for port in metatraffic_unicast_ports(domain_id) if port in ports)
+    bound = {port for port, _ in sockets}
+    return sum(1 for port in metatraffic_unicast_ports(domain_id)
+               if is_participant_port(port, bound))  # fmt: skip
 
 
 def domain_socket_inodes(domain_id: int) -> set[str] | None:
@@ -51,16 +90,13 @@ def domain_socket_inodes(domain_id: int) -> set[str] | None:
     sockets = procfs.udp_sockets()
     if sockets is None:
         return None
-    ports = domain_ports(domain_id)
-    return {inode for port, inode in sockets if port in ports}
+    held = _participant_ports(domain_id, {port for port, _ in sockets})
+    return {inode for port, inode in sockets if port in held}
 
 
 def participants_by_domain() -> dict[int, int] | None:
     """How many participants each domain has on this machine (domains with
-    none left out); None when the sockets cannot be read. A participant
-    binds its metatraffic unicast port and the next one (user unicast):
-    both are asked for, since the ports of domains above 101 are also
-    handed out to any program (Linux's ephemeral range)."""
+    none left out); None when the sockets cannot be read."""
     sockets = procfs.udp_sockets()
     if sockets is None:
         return None
@@ -70,7 +106,7 @@ def participants_by_domain() -> dict[int, int] | None:
         domain, offset = divmod(port - PORT_BASE, DOMAIN_GAIN)
         if port < PORT_BASE or offset < METATRAFFIC_UNICAST_OFFSET or offset % PARTICIPANT_GAIN:
             continue
-        if offset + 1 < DOMAIN_GAIN and port + 1 in bound:
+        if is_participant_port(port, bound):
             counts[domain] = counts.get(domain, 0) + 1
     return counts
 
