@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import signal
 import sys
 from collections.abc import Sequence
 from pathlib import Path
@@ -60,6 +61,12 @@ def report(results: Sequence[Result], base: Timing) -> bool:
 
 
 def main(argv: Sequence[str]) -> int:
+    # Started as a background job of a shell without job control (`nohup make
+    # bench &`), this process ignores SIGINT and so would every process it
+    # starts: the benchmarks stop nodes and `topic hz` with SIGINT, as Ctrl-C
+    # does, and waited for them in vain (seen: bench_inspect's `topic hz`).
+    if signal.getsignal(signal.SIGINT) is signal.SIG_IGN:
+        signal.signal(signal.SIGINT, signal.default_int_handler)
     parser = argparse.ArgumentParser(prog="python -m benchmarks", description=__doc__)
     parser.add_argument("names", nargs="*", help="modules to run (bench_NAME.py); default all")
     parser.add_argument("--list", action="store_true", help="list the modules and exit")

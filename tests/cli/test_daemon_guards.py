@@ -18,6 +18,7 @@ import pytest
 
 from catkinpy.ros.daemon.address import check_folder, daemon_address
 from catkinpy.ros.daemon.client import daemon_status
+from catkinpy.ros.daemon.job_client import INTERRUPT_GRACE
 from tests.support.graph import GraphProbe
 from tests.support.inspect_graph import CATKINPY, catkinpy, start_server, start_talker
 from tests.support.procs import ProcessGroup, wait_for
@@ -116,6 +117,14 @@ while True:
                 conn.sendall(b"x" * 65536)
         except OSError:
             pass
+    elif MODE == "deaf":  # takes the job, streams on, never hears an interrupt
+        try:
+            conn.sendall(json.dumps({"accepted": True}).encode() + b"\\n")
+            while True:
+                conn.sendall(json.dumps({"out": "data: 1\\n---\\n"}).encode() + b"\\n")
+                __import__("time").sleep(0.2)
+        except OSError:
+            pass
     elif MODE == "trickle":
         try:
             for byte in json.dumps(reply).encode():
@@ -159,6 +168,20 @@ def test_a_daemon_that_does_not_answer_properly_is_left(
     took, code, out = _timed(ros_env, "node", "list")
     assert code == 0 and "/talker" in out.split()
     assert took < 20.0
+
+
+def test_ctrl_c_ends_the_client_even_if_the_daemon_streams_on(
+    procs: ProcessGroup, ros_env: dict[str, str]
+) -> None:
+    """The interrupt's grace counts from the Ctrl-C: each frame of a daemon
+    that keeps streaming used to start it again, and the client never ended."""
+    _fake_daemon(procs, ros_env, "deaf")
+    echo = procs.start([*CATKINPY, "topic", "echo", "/counter"])
+    echo.wait_output(r"^data: 1\n---$", timeout=30)
+    interrupted = time.monotonic()
+    echo.signal(signal.SIGINT)
+    assert echo.wait(10) == 130
+    assert time.monotonic() - interrupted < INTERRUPT_GRACE + 1.5
 
 
 def test_a_flooding_daemon_costs_bounded_memory(

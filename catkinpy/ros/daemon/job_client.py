@@ -56,7 +56,8 @@ def _follow(sock: Any, reader: FrameReader, output: Output) -> None:
     while True:
         try:
             frame = reader.next(deadline)
-            deadline = time.monotonic() + (INTERRUPT_GRACE if interrupted else FRAME_TIMEOUT)
+            if not interrupted:  # after Ctrl-C the grace is counted from it, frames or not
+                deadline = time.monotonic() + FRAME_TIMEOUT
             # Written inside the try: Ctrl-C while printing is passed on too.
             if "out" in frame:
                 output.out(str(frame["out"]))
