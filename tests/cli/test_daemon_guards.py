@@ -75,6 +75,21 @@ def test_a_client_killed_mid_echo_leaves_nothing_behind(
     assert "Traceback" not in log.read_text()
 
 
+def test_a_daemon_stopped_mid_echo_tells_its_client_why(
+    procs: ProcessGroup, graph: GraphProbe, ros_env: dict[str, str]
+) -> None:
+    """`daemon stop` (or `node cleanup`) while a served echo streams: the
+    echo ends with what happened, not an internal error of a destroyed node."""
+    start_talker(procs)
+    assert catkinpy(ros_env, "daemon", "start").code == 0
+    echo = procs.start([*CATKINPY, "topic", "echo", "/counter"])
+    echo.wait_output(r"^data: \d+\n---$", timeout=30)
+    assert catkinpy(ros_env, "daemon", "stop").code == 0
+    assert echo.wait(10) == 1
+    assert "the graph daemon was stopped while this command ran" in echo.output(), echo.output()
+    assert "internal error" not in echo.output()
+
+
 def test_many_clients_at_once(
     procs: ProcessGroup, graph: GraphProbe, ros_env: dict[str, str]
 ) -> None:

@@ -52,6 +52,8 @@ ALONE_CHECK = 5.0
 # node _catkinpy_daemon_<pid>_<n>).
 DAEMON_NODE_PREFIX = "_catkinpy_daemon_"
 REQUEST_TIMEOUT = 5.0
+# How long a stopping daemon waits for its jobs to end (each looks every 20 ms).
+JOBS_STOP_WAIT = 1.0
 # `param load` sends its file's text: at most 16 MiB (cli/param_cmds.py), JSON-escaped.
 MAX_REQUEST = 40 << 20
 
@@ -304,6 +306,9 @@ class Daemon:
     def close(self) -> None:
         os.close(self.wake_read)
         os.close(self.wake_write)
+        # The jobs end first, each telling its client why: their nodes are
+        # about to go, and a job using one then failed as an internal error.
+        self.sessions.stop(JOBS_STOP_WAIT)
         self.sessions.seats.close()
         # Leave the graph in one piece: wait (bounded) for a request in progress.
         if self.lock.acquire(timeout=3.0) and self.graph is not None:

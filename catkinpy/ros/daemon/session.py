@@ -83,12 +83,18 @@ class ClientGone(Exception):
     """The client closed its end (it ended, or was killed)."""
 
 
+class DaemonStopping(Exception):
+    """The daemon is ending (a stop request, a signal): each job ends at
+    its next look at its connection, before the daemon's nodes go."""
+
+
 class Channel:
     """The daemon's end of one job's connection: frames out, the client's
     interrupt or departure in."""
 
-    def __init__(self, conn: socket.socket) -> None:
+    def __init__(self, conn: socket.socket, stopping: threading.Event | None = None) -> None:
         self.conn = conn
+        self.stopping = stopping or threading.Event()
         conn.settimeout(None)  # blocking writes: a slow reader holds the job, see above
         self.poller = select.poll()
         self.poller.register(conn.fileno(), select.POLLIN | select.POLLHUP | select.POLLERR)
@@ -113,7 +119,10 @@ class Channel:
 
     def check(self) -> None:
         """ClientGone when the client left; KeyboardInterrupt (once per
-        interrupt) when it asked for one; a heartbeat when one is due."""
+        interrupt) when it asked for one; DaemonStopping when the daemon
+        ends; a heartbeat when one is due."""
+        if self.stopping.is_set():
+            raise DaemonStopping
         for _fd, events in self.poller.poll(0):
             if events & select.POLLIN:
                 try:
@@ -169,6 +178,15 @@ class Sessions:
         self.started = 0
         self.served = 0  # jobs that ran here to their end (not left to their client)
         self.seats = Seats(self.lock, memo)
+        self.stopping = threading.Event()
+
+    def stop(self, timeout: float) -> None:
+        """End the running jobs (each tells its client why), waiting up to
+        `timeout` seconds for them; new ones are left to their clients."""
+        self.stopping.set()
+        deadline = time.monotonic() + timeout
+        while self.active and time.monotonic() < deadline:
+            time.sleep(0.01)
 
     def serve(self, conn: socket.socket, message: Mapping[str, Any],
               graph: Callable[[], Graph | None]) -> None:  # fmt: skip
@@ -178,8 +196,11 @@ class Sessions:
         from catkinpy.ros.messages.catalog import TypeNotInstalled, installed_types_only
         from catkinpy.ros.verbs.jobs import NOTHING, UnknownJob, job
 
-        channel = Channel(conn)
+        channel = Channel(conn, self.stopping)
         args = message.get("args")
+        if self.stopping.is_set():
+            channel.end({"end": "fallback", "reason": "the daemon is stopping"})
+            return
         if message.get("protocol") != PROTOCOL or not isinstance(args, dict):
             channel.end({"end": "fallback", "reason": f"this daemon speaks protocol {PROTOCOL}"})
             return
@@ -208,6 +229,13 @@ class Sessions:
             channel.end({"end": "ok"})
         except ClientGone as gone:
             log(f"job {message.get('verb')}: its client left ({gone})")
+        except DaemonStopping:
+            from catkinpy.errors import RosError
+
+            stopped = RosError("the graph daemon was stopped while this command ran",
+                               hint="run it again: it starts a new daemon, or joins the graph "
+                               "itself")  # fmt: skip
+            channel.end(error_frame(stopped))
         except TypeNotInstalled as error:
             channel.end({"end": "fallback", "reason": str(error)})
         except KeyboardInterrupt:
