@@ -33,6 +33,9 @@ def publisher(kind: str, rate: float) -> None:
         rclpy.spin(node)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
+    except RuntimeError:  # a publish racing the shutdown that the benchmark's SIGTERM began
+        if node.context.ok():
+            raise
     finally:
         try_shutdown()
 

@@ -16,7 +16,8 @@ JSON request a line on stdin and answers each with one JSON line on stdout:
      "timeout": 5}
     {"op": "ping", "node": "/example_node", "timeout": 1}
     {"op": "watch_saves", "folder": "/tmp/x/images", "camera": "/camera/rgb/image_raw",
-     "count": 1, "last_save": 1234, "stall_frames": 1000, "timeout": 15}
+     "count": 1, "last_save": 1234, "stall_frames": 1000, "timeout": 15,
+     "saves_log": "/tmp/x/saves.log"}
 
 Every answer has "ok" and, when not ok, "error" saying what was missing.
 A request may carry "pid", the learner's node process: waiting then stops
@@ -32,7 +33,7 @@ import os
 import struct
 import sys
 import time
-from collections import deque
+from collections import OrderedDict, deque
 from collections.abc import Callable
 from typing import Any
 
@@ -67,7 +68,10 @@ def _stamp(message: Any) -> tuple[int, int] | None:
 # the node does not copy the image's header (at 100 Hz: a tenth of a second).
 HEADER_EVIDENCE = 10
 FRAMES_BEFORE = 3
-FRAMES_KEPT = 1000  # image headers remembered: 10 s of the check's camera
+FRAMES_KEPT = 2000  # image headers remembered: 20 s of the check's camera
+# A save whose line in image_saver's saves log has not come this long after
+# its file: counted at the frame the probe had when the file appeared.
+LOG_WAIT = 0.3
 
 
 class Probe:
@@ -80,6 +84,7 @@ class Probe:
         self.frame_counts: dict[str, list[int]] = {}
         # The header stamps and frame_ids of the images counted, newest last.
         self.frame_headers: dict[str, deque[tuple[tuple[int, int], str]]] = {}
+        self.frame_ordinals: dict[str, OrderedDict[tuple[int, int], int]] = {}  # stamp -> count
 
     def close(self) -> None:
         self.graph.close()
@@ -241,13 +246,19 @@ class Probe:
             count = [0]
             headers: deque[tuple[tuple[int, int], str]] = deque(maxlen=FRAMES_KEPT)
             self.frame_headers[topic] = headers
+            ordinals: OrderedDict[tuple[int, int], int] = OrderedDict()
+            self.frame_ordinals[topic] = ordinals
 
             def counted(data: bytes) -> None:
                 count[0] += 1
                 try:
-                    headers.append((header_stamp(data), header_frame_id(data)))
+                    stamp = header_stamp(data)
+                    headers.append((stamp, header_frame_id(data)))
                 except (ValueError, struct.error):
-                    pass  # no header: counted, never matched against a node's
+                    return  # no header: counted, never matched against a node's
+                ordinals[stamp] = count[0]
+                if len(ordinals) > FRAMES_KEPT:
+                    ordinals.popitem(last=False)
 
             # Deep enough that frames arriving between two requests wait to be counted.
             self.node.create_subscription(
@@ -263,20 +274,57 @@ class Probe:
         `last_save`, when there was one), or `timeout`."""
         folder = str(request["folder"])
         count, stall = int(request["count"]), int(request["stall_frames"])
-        frames = self._frame_counter(str(request["camera"]))
+        camera = str(request["camera"])
+        frames = self._frame_counter(camera)
+        ordinals = self.frame_ordinals[camera]
+        log = request.get("saves_log")
         start = frames[0]
         before = {name for name in os.listdir(folder) if not name.startswith(".")}
+        logged_before = len(_saves_logged(log))
         saves: list[int] = []
+        first_seen: list[tuple[float, int]] = []  # each new file: when, and the count then
 
         def done() -> bool:
             files = {name for name in os.listdir(folder) if not name.startswith(".")}
-            saves.extend([frames[0]] * (len(files - before) - len(saves)))
+            new = len(files - before)
+            while len(first_seen) < new:
+                first_seen.append((time.monotonic(), frames[0]))
+            stamps = _saves_logged(log)[logged_before:] if len(saves) < new else []
+            # A save is counted at the camera frame it saved (its stamp, from
+            # image_saver's log), however late its file came; without its line,
+            # at the frame count when the file appeared.
+            while len(saves) < new:
+                seen_at, count_then = first_seen[len(saves)]
+                if len(saves) < len(stamps):
+                    saves.append(ordinals.get(stamps[len(saves)], count_then))
+                elif log is None or time.monotonic() - seen_at > LOG_WAIT:
+                    saves.append(count_then)
+                else:
+                    break
             last = saves[-1] if saves else request.get("last_save")
             return len(saves) >= count or (last is not None and frames[0] - int(last) > stall)
 
         self._wait(done, request)
         return {"ok": True, "saves": saves, "start": start, "frames": frames[0],
                 "before": len(before), "ended": request_ended(request)}  # fmt: skip
+
+
+def _saves_logged(path: object) -> list[tuple[int, int]]:
+    """The frame stamps in image_saver's saves log (FILE SEC NANOSEC lines),
+    in order; none when there is no log (yet)."""
+    if not path:
+        return []
+    try:
+        with open(str(path), encoding="utf-8") as log:
+            lines = log.read().split("\n")[:-1]  # the last one may still be being written
+    except OSError:
+        return []
+    stamps = []
+    for line in lines:
+        words = line.rsplit(" ", 2)
+        if len(words) == 3 and words[1].isdigit() and words[2].isdigit():
+            stamps.append((int(words[1]), int(words[2])))
+    return stamps
 
 
 def _timeout(request: dict[str, Any]) -> float:

@@ -21,7 +21,16 @@ if TYPE_CHECKING:
 NODE_TIMEOUT = 12.0
 TOPIC_TIMEOUT = 5.0
 PRINT_TIMEOUT = 5.0
-SILENT_SECONDS = 2.0  # of camera frames the node handles: 200 of them
+# The check's camera: small frames at a high rate, so that what the tutorial
+# counts in frames (a save every 100) comes quickly: 100 frames a second.
+# (200 Hz halved steps 5 and 7, but a node stuck in a blocking call is stuck
+# 0.5 s after its start, before the brightness check sees a message from it:
+# docs/notes/tutorial-check-speed.md.)
+CAMERA_RATE = 100.0
+SILENT_SECONDS = 200 / CAMERA_RATE  # of camera frames the node handles: 200 of them
+# How far two saves may come short of the node's period, in frames: 0.1 s of
+# them (what a save's service call may lag under load).
+PERIOD_SLACK = round(0.1 * CAMERA_RATE)
 IMAGES_TIMEOUT = 20.0  # a slow node (see images_saved.py) takes 5 s a save under load
 DISCOVERY_LAG = 1.0  # s: a node's endpoints may show up this long after the node
 

@@ -32,10 +32,10 @@ from types import TracebackType
 from typing import IO, Any
 
 from catkinpy.errors import TutorialError
+from catkinpy.tutorial.check_support import CAMERA_RATE
 
 DOMAIN_VAR = "CATKINPY_TUTORIAL_DOMAIN_ID"
 CAMERA_SIZE = ("128", "96")  # small frames: the brightness is the same, the CPU cost is not
-CAMERA_RATE = 100.0  # 100 frames (the node's save period) in about a second
 CAMERA_TOPIC = "/camera/rgb/image_raw"
 SAVE_SERVICE = "/image_saver/save"  # image_saver's, as the tutorial's node calls it
 SAVE_TYPE = "std_srvs/srv/Empty"
@@ -131,6 +131,7 @@ class Session:
         self.folder = Path(self._tmp.name)
         self.images = self.folder / "images"
         self.images.mkdir()
+        self.saves_log = self.folder / "saves.log"
         env = dict(self.base_env)
         env["ROS_DOMAIN_ID"] = str(free_domain_id(env))
         env["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
@@ -141,12 +142,15 @@ class Session:
         self.env = workspace_node_environment(env, cwd=self.workspace)
 
     # -- processes -----------------------------------------------------------
-    def _start(self, label: str, argv: Sequence[str]) -> Started:
+    def _start(
+        self, label: str, argv: Sequence[str], env: Mapping[str, str] | None = None
+    ) -> Started:
         from catkinpy.process_groups import start_in_session
 
         log = self.folder / f"{label}.log"
         with self._recording(), log.open("wb") as handle:
-            popen = start_in_session(argv, self.workspace, self.env, handle, subprocess.STDOUT)
+            popen = start_in_session(argv, self.workspace, dict(env or self.env), handle,
+                                     subprocess.STDOUT)  # fmt: skip
             started = Started(label, popen, log)
             self.started.append(started)
         return started
@@ -180,7 +184,9 @@ class Session:
             "_save_all_image:=false", f"_filename_format:={self.images}/image%04d.%s",
             "image:=/camera/rgb/image_raw",
         ]  # fmt: skip
-        return self._start("image_saver", self._bundled("image_view", "image_saver", args))
+        # Each save's frame stamp: the probe counts the frames between saves by it.
+        env = {**self.env, "CATKINPY_SAVES_LOG": str(self.saves_log)}
+        return self._start("image_saver", self._bundled("image_view", "image_saver", args), env)
 
     def start_node(self, package: str, executable: str, args: Sequence[str]) -> Started:
         relay = self.workspace / "devel" / "lib" / package / executable

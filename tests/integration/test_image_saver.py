@@ -170,6 +170,22 @@ def test_encodings_are_written_losslessly_as_png(
     assert "Traceback" not in saver.output()
 
 
+def test_the_saves_log_names_each_file_and_the_stamp_of_its_frame(
+    procs: ProcessGroup, graph: GraphProbe, tmp_path: Path
+) -> None:
+    # What the tutorial's checks count the camera frames between two saves by.
+    log = tmp_path / "saves.log"
+    saver = procs.start(saver_argv(image="/image", filename_format=tmp_path / "f%04d.png"),
+                        env={**procs.env, "CATKINPY_SAVES_LOG": str(log)})  # fmt: skip
+    graph.wait_for_node("/image_saver")
+    message = image_message("rgb8", RGB)
+    message.header.stamp.sec, message.header.stamp.nanosec = 1234, 567890
+    saved = publish_until_saved(graph, message, tmp_path)
+    wait_for(lambda: log.is_file() and log.read_text().endswith("\n"), 5, what="the log line")
+    assert log.read_text().splitlines()[0] == f"{saved.name} 1234 567890"
+    assert "Traceback" not in saver.output()
+
+
 def test_frames_of_a_best_effort_camera_are_saved(
     procs: ProcessGroup, graph: GraphProbe, tmp_path: Path
 ) -> None:

@@ -16,6 +16,7 @@ from typing import TYPE_CHECKING, Any
 
 from catkinpy.tutorial.check_support import (
     IMAGES_TIMEOUT,
+    PERIOD_SLACK,
     endpoints,
     explain_name,
     failed_or_stopped,
@@ -30,13 +31,11 @@ from catkinpy.tutorial.session import CAMERA_TOPIC, SAVE_SERVICE, SAVE_TYPE
 if TYPE_CHECKING:
     from catkinpy.tutorial.schema import Check
 
-# Frames counted between two saves can be a few short of the node's own
-# count (the probe sees a save up to a poll late, or a frame early).
-PERIOD_SLACK = 10
 # No new save for this many periods after one: the saves stopped (a node
 # stuck after it is found by a ping at once; this is for one that runs on
 # but calls no more, and must not catch a slow one: a node handling frames
 # in a spin_once loop may see a quarter of them, its period 400+ frames).
+# 10 periods of 100 frames: 10 s of the check's camera.
 STALL_PERIODS = 10
 
 
@@ -123,6 +122,7 @@ class _Watch:
                 break
             answer = self.ctx.ask(
                 "watch_saves", folder=str(self.ctx.session.images), camera=CAMERA_TOPIC,
+                saves_log=str(self.ctx.session.saves_log),
                 count=1, last_save=saves[-1] if saves else None, stall_frames=self.stall,
                 timeout=left,
             )  # fmt: skip

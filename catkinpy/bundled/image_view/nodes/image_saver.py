@@ -24,10 +24,16 @@ folder is created; a file is written to a temporary name and renamed, so a
 reader never sees half an image; the time stamp goes in front of the file's
 name, not in front of its whole path; a file that cannot be written is
 reported once and the node keeps running.
+
+With CATKINPY_SAVES_LOG set to a file, each save also appends a line
+`FILE SEC NANOSEC` there: the header stamp of the frame saved. catkinpy's
+tutorial checks count the camera's frames between two saves by it, exactly,
+however late a file appears.
 """
 
 from catkinpy.bundled import node_support  # noqa: I001 (first: quiet signals while loading)
 
+import os
 import threading
 import time
 from pathlib import Path
@@ -50,6 +56,7 @@ from catkinpy.bundled.image_files import (
     write_problem,
 )
 
+SAVES_LOG = os.environ.get("CATKINPY_SAVES_LOG", "")  # see above
 # ROS 1's defaults; also what a parameter reads as after `catkinpy param delete`.
 DEFAULTS: dict[str, Any] = {
     "save_all_image": True,
@@ -139,6 +146,10 @@ class ImageSaver(Node):
         node_support.logger(self).info(f"Saved image {filename}")
         self.save_requested = False
         self.count += 1
+        if SAVES_LOG:
+            with open(SAVES_LOG, "a", encoding="utf-8") as log:
+                log.write(f"{Path(filename).name} {image.header.stamp.sec} "
+                          f"{image.header.stamp.nanosec}\n")  # fmt: skip
 
     def reconfigure(self, changes: dict[str, Any]) -> None:
         filename_format = changes.get("filename_format", self.filename_format)
@@ -176,7 +187,6 @@ def check_settings(filename_format: str, encoding: str) -> None:
         file_format_of(format_filename(filename_format, 0))
     except ValueError as error:
         raise node_support.NodeConfigError(str(error)) from None
-
 
 
 def _load_pillow() -> None:
