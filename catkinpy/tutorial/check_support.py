@@ -22,11 +22,10 @@ NODE_TIMEOUT = 12.0
 TOPIC_TIMEOUT = 5.0
 PRINT_TIMEOUT = 5.0
 # The check's camera: small frames at a high rate, so that what the tutorial
-# counts in frames (a save every 100) comes quickly: 100 frames a second.
-# (200 Hz halved steps 5 and 7, but a node stuck in a blocking call is stuck
-# 0.5 s after its start, before the brightness check sees a message from it:
-# docs/notes/tutorial-check-speed.md.)
-CAMERA_RATE = 100.0
+# counts in frames (a save every 100) comes quickly. 200 Hz: step 7's two
+# saves within a second of the node's start, step 5's silence watched over
+# 200 frames in one (3.3 s checks at 100 Hz, on a quiet machine).
+CAMERA_RATE = 200.0
 SILENT_SECONDS = 200 / CAMERA_RATE  # of camera frames the node handles: 200 of them
 # How far two saves may come short of the node's period, in frames: 0.1 s of
 # them (what a save's service call may lag under load).
@@ -180,6 +179,20 @@ def stuck_hint(ctx: RunContext) -> str | None:
         )
     ctx.findings["stuck"] = hint
     return hint
+
+
+def stuck_result(
+    check: Check, ctx: RunContext, expects: str | None = None
+) -> CheckResult | None:
+    """The ✗ of a check that saw nothing from a node that answers no request
+    (stuck in a callback: it publishes nothing more either), with why; None
+    when the node answers. A node stuck from its first save on is stuck 0.5 s
+    after it starts: the brightness check said "publish one for every image"."""
+    stuck = stuck_hint(ctx)
+    if stuck is None:
+        return None
+    expects = expects or check.spec.expects(check, ctx.node_name)
+    return CheckResult(False, f"{expects}, but your node answers no request (it is stuck)", stuck)
 
 
 def own_names(names: list[str]) -> list[str]:

@@ -57,6 +57,7 @@ BRIGHTNESS_TOPIC = (
     "/example_node/brightness should publish std_msgs/msg/UInt8 with data = 123 (the camera's "
     "brightness), but "
 )
+BRIGHTNESS_STUCK = BRIGHTNESS_TOPIC + "your node answers no request (it is stuck)"
 PRINTS = 'run with _print_brightness:=true, the node should print "Brightness: '
 SUBSCRIBES = (
     "/example_node should subscribe to /camera/rgb/image_raw (sensor_msgs/msg/Image), but "
@@ -99,17 +100,19 @@ class Case:
 
 
 CASES: dict[str, Case] = {
+    # Stuck from its first save on, 0.5 s after it starts: the brightness check
+    # before the saves may see a message first, or find the node stuck already.
     "1 blocking client.call in the image callback": Case(
         "blocking_call_in_callback", "07", ((
             SAVES_2 + "after its first save your node stopped answering any request "
             "(it is stuck)", DEADLOCK % 28,
-        ),),
+        ),), first_only=True, alternatives=((BRIGHTNESS_STUCK, DEADLOCK % 28),),
     ),
     "1 blocking client.call in the spin_once loop, as the C++ loop does": Case(
         "blocking_call_in_loop", "07", ((
             SAVES_2 + "after its first save your node stopped answering any request "
             "(it is stuck)", DEADLOCK % 34,
-        ),),
+        ),), first_only=True, alternatives=((BRIGHTNESS_STUCK, DEADLOCK % 34),),
     ),
     "2 a save on every frame": Case(
         "save_every_frame", "07", ((
@@ -175,7 +178,7 @@ CASES: dict[str, Case] = {
              "frames apart, but after its first save your node stopped answering any request "
              "(it is stuck)", DEADLOCK % 28),
             (SAVED_IMAGES + "N\", but your node answers no request (it is stuck)", DEADLOCK % 28),
-        ),
+        ), first_only=True, alternatives=((BRIGHTNESS_STUCK, DEADLOCK % 28),),
     ),
     "7 get_parameter without declare_parameter, in the callback": Case(
         "undeclared_param_in_callback", "05", ((UNDECLARED[0] % 14, UNDECLARED[1] % "self"),),

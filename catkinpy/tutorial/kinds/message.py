@@ -15,6 +15,7 @@ from catkinpy.tutorial.check_support import (
     byte_values,
     failed_or_stopped,
     passed,
+    stuck_result,
 )
 from catkinpy.tutorial.kind import RunContext, RuntimeKind, package_files
 from catkinpy.tutorial.kinds.topic import CRASH_LINGER, publisher_problem
@@ -127,6 +128,8 @@ def evaluate(check: Check, ctx: RunContext) -> CheckResult:
         request["header_of"] = camera
     answer = ctx.ask("topic", **request)
     if not answer.get("ok"):
+        if (stuck := stuck_result(check, ctx, expects)) is not None:
+            return stuck
         seen = f"no message arrived on it within {timeout:.0f} s"
         hint = "publish one for every image, in the image callback"
         return failed_or_stopped(check, ctx, seen, hint, expects=expects)

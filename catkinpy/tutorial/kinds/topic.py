@@ -19,6 +19,7 @@ from catkinpy.tutorial.check_support import (
     own_names,
     passed,
     short_type,
+    stuck_result,
     validate_equals,
 )
 from catkinpy.tutorial.kind import RunContext, RuntimeKind, package_files
@@ -77,6 +78,8 @@ def evaluate(check: Check, ctx: RunContext) -> CheckResult:
         return problem
     answer = ctx.ask("topic", name=name, type=kind, timeout=timeout)
     if not answer.get("ok"):
+        if (stuck := stuck_result(check, ctx, expects)) is not None:
+            return stuck
         seen = f"no message arrived on it within {timeout:.0f} s"
         hint = "publish on every image: self.brightness_pub.publish(msg) in the image callback"
         return failed_or_stopped(check, ctx, seen, hint, expects=expects)
