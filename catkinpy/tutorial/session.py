@@ -149,7 +149,7 @@ class Session:
 
         log = self.folder / f"{label}.log"
         with self._recording(), log.open("wb") as handle:
-            popen = start_in_session(argv, self.workspace, dict(env or self.env), handle,
+            popen = start_in_session(argv, self.workspace, env or self.env, handle,
                                      subprocess.STDOUT)  # fmt: skip
             started = Started(label, popen, log)
             self.started.append(started)

@@ -1,5 +1,5 @@
 """A parameter request whose answer never comes is sent again
-(catkinpy/ros/params/client.py wait_for_answers): rmw_fastrtps drops a
+(catkinpy/ros/params/resend.py wait_for_answers): rmw_fastrtps drops a
 server's answer to a client it has not yet discovered, which a client made
 for the call, on a busy machine, can be."""
 
@@ -11,7 +11,7 @@ from concurrent.futures import Future
 
 import pytest
 
-from catkinpy.ros.params import client as params_client
+from catkinpy.ros.params import resend as params_client
 
 
 class _Graph:

@@ -24,17 +24,11 @@ from catkinpy.ros.params.names import (
     ros1_param_name,
     split_name,
 )
+from catkinpy.ros.params.resend import wait_for_answers
 from catkinpy.ros.params.values import to_python
 from catkinpy.suggest import suggestion
 
 CALL_TIMEOUT = 3.0
-# A request unanswered this long (s after the first send) is sent again. A
-# server answers only a client whose response reader it has discovered, and
-# rmw_fastrtps drops the answer after waiting 100 ms for that: a client made
-# for this call, on a busy machine, can lose its first answer for good
-# (`param get` of a plain ROS 2 camera failed so, once in a full test run).
-# The parameter services are idempotent: a request twice is the same request.
-RESEND_AFTER = (0.5, 1.5)
 NODE_WAIT = 2.5
 # Asking many nodes at once: one that does not answer by then is skipped.
 BULK_TIMEOUT = 1.5
@@ -319,26 +313,3 @@ class ParamClient:
                 f"node [{target.node}] refused to delete [{target.param}]: {result.reason}",
                 hint=hint,
             )
-
-
-def wait_for_answers(
-    graph: Any, clients: list[tuple[str, Any]], requests: list[tuple[str, str, Any]],
-    sends: list[list[Any]], timeout: float,
-) -> None:  # fmt: skip
-    """Spin `graph` until every request sent (each `sends` entry: the futures
-    of one request) has an answer or `timeout` passes, sending an unanswered
-    one again at each RESEND_AFTER."""
-    import time
-
-    start = time.monotonic()
-
-    def answered() -> bool:
-        return all(any(f.done() for f in sent) for sent in sends if sent)
-
-    for until in (*[t for t in RESEND_AFTER if t < timeout], timeout):
-        left = start + until - time.monotonic()
-        if graph.wait_until(answered, max(0.0, left)) or until >= timeout:
-            return
-        for (_s, client), (_n, _x, request), sent in zip(clients, requests, sends, strict=True):
-            if sent and not any(f.done() for f in sent):
-                sent.append(client.call_async(request))
