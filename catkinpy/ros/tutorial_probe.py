@@ -65,10 +65,10 @@ def _stamp(message: Any) -> tuple[int, int] | None:
 # probe's own camera subscription gets images too (the first messages may be
 # of images sent before it was matched): this many messages that arrived
 # after it had counted FRAMES_BEFORE images, none of a counted image, say
-# the node does not copy the image's header (at 200 Hz: a twentieth of a second).
+# the node does not copy the image's header (at 100 Hz: a tenth of a second).
 HEADER_EVIDENCE = 10
 FRAMES_BEFORE = 3
-FRAMES_KEPT = 2000  # image headers remembered: 10 s of the check's camera
+FRAMES_KEPT = 2000  # image headers remembered: 20 s of the check's camera
 # A save whose line in image_saver's saves log has not come this long after
 # its file: counted at the frame the probe had when the file appeared.
 LOG_WAIT = 0.3

@@ -22,10 +22,11 @@ NODE_TIMEOUT = 12.0
 TOPIC_TIMEOUT = 5.0
 PRINT_TIMEOUT = 5.0
 # The check's camera: small frames at a high rate, so that what the tutorial
-# counts in frames (a save every 100) comes quickly. 200 Hz: step 7's two
-# saves within a second of the node's start, step 5's silence watched over
-# 200 frames in one (3.3 s checks at 100 Hz, on a quiet machine).
-CAMERA_RATE = 200.0
+# counts in frames (a save every 100) comes quickly: 100 frames a second.
+# (200 Hz made steps 5 and 7 a second faster, but a check session then took
+# more of the 2 cores the test suite shares with a browser: not kept, see
+# docs/notes/tutorial-check-speed.md.)
+CAMERA_RATE = 100.0
 SILENT_SECONDS = 200 / CAMERA_RATE  # of camera frames the node handles: 200 of them
 # How far two saves may come short of the node's period, in frames: 0.1 s of
 # them (what a save's service call may lag under load).
@@ -186,8 +187,11 @@ def stuck_result(
 ) -> CheckResult | None:
     """The ✗ of a check that saw nothing from a node that answers no request
     (stuck in a callback: it publishes nothing more either), with why; None
-    when the node answers. A node stuck from its first save on is stuck 0.5 s
-    after it starts: the brightness check said "publish one for every image"."""
+    when the node answers. A node stuck from its first save on may be stuck
+    before the brightness check sees a message ("publish one for every
+    image" sent the learner the wrong way)."""
+    if node_stopped(ctx) is not None:
+        return None  # it ended, or is ending (a traceback): failed_or_stopped says why
     stuck = stuck_hint(ctx)
     if stuck is None:
         return None

@@ -35,8 +35,8 @@ if TYPE_CHECKING:
 # stuck after it is found by a ping at once; this is for one that runs on
 # but calls no more, and must not catch a slow one: a node handling frames
 # in a spin_once loop may see a quarter of them, its period 400+ frames).
-# 20 periods of 100 frames: 10 s of the check's camera.
-STALL_PERIODS = 20
+# 10 periods of 100 frames: 10 s of the check's camera.
+STALL_PERIODS = 10
 
 
 def _period(check: Check) -> int:
