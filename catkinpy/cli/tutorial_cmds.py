@@ -127,7 +127,8 @@ def tutorial_list(
     typer.echo(f"Tutorial steps (workspace {workspace}):")
     unchecked = 0
     current = current_step(workspace, steps)
-    with Checker(workspace) as checker:  # the steps checked share the check's processes
+    stale = [step for step in steps if check and not step_progress(workspace, step).fresh]
+    with Checker(workspace, steps=stale) as checker:  # the steps checked share its processes
         for step in steps:
             progress = _listed(step, workspace, check, checker)
             if progress.results is None:
@@ -243,8 +244,10 @@ def _first_open_step(workspace: Path) -> Step | None:
     from catkinpy.tutorial.checker import Checker
     from catkinpy.tutorial.progress import step_progress
 
-    with Checker(workspace) as checker:  # the steps checked share the check's processes
-        for step in _steps():
+    steps = _steps()
+    stale = [step for step in steps if not step_progress(workspace, step).fresh]
+    with Checker(workspace, steps=stale) as checker:  # the steps checked share its processes
+        for step in steps:
             progress = step_progress(workspace, step)
             results = progress.results if progress.fresh else None
             if results is None:

@@ -30,11 +30,13 @@ from __future__ import annotations
 
 import json
 import os
+import queue
 import struct
 import sys
+import threading
 import time
 from collections import OrderedDict, deque
-from collections.abc import Callable
+from collections.abc import Callable, Iterator, Mapping
 from typing import Any
 
 from catkinpy.errors import RosError
@@ -65,10 +67,10 @@ def _stamp(message: Any) -> tuple[int, int] | None:
 # probe's own camera subscription gets images too (the first messages may be
 # of images sent before it was matched): this many messages that arrived
 # after it had counted FRAMES_BEFORE images, none of a counted image, say
-# the node does not copy the image's header (at 100 Hz: a tenth of a second).
+# the node does not copy the image's header (at 200 Hz: a twentieth of a second).
 HEADER_EVIDENCE = 10
 FRAMES_BEFORE = 3
-FRAMES_KEPT = 2000  # image headers remembered: 20 s of the check's camera
+FRAMES_KEPT = 4000  # image headers remembered: 20 s of the check's camera at 200 Hz
 # A save whose line in image_saver's saves log has not come this long after
 # its file: counted at the frame the probe had when the file appeared.
 LOG_WAIT = 0.3
@@ -128,6 +130,8 @@ class Probe:
 
         camera = request.get("header_of")
         frames = self._frame_counter(str(camera)) if camera else [0]
+        if request.get("count_frames"):  # the camera's frames counted from now on
+            self._frame_counter(str(request["name"]))
         received: list[Any] = []
         late = [0]  # messages that arrived once FRAMES_BEFORE images were counted
 
@@ -271,11 +275,15 @@ class Probe:
         """Count the camera's frames while image files appear in `folder`:
         the frame count (since the first request) at each new file, until
         `count` new files, `stall_frames` frames after the last one (at
-        `last_save`, when there was one), or `timeout`."""
-        folder = str(request["folder"])
+        `last_save`, when there was one), or `timeout`. With `logged_from`,
+        the saves are the lines of the saves log from that one on, made
+        before the request too (a node run kept from an earlier step's check)."""
         count, stall = int(request["count"]), int(request["stall_frames"])
         camera = str(request["camera"])
         frames = self._frame_counter(camera)
+        if request.get("logged_from") is not None:
+            return self._logged_saves(request, frames, count, stall)
+        folder = str(request["folder"])
         ordinals = self.frame_ordinals[camera]
         log = request.get("saves_log")
         start = frames[0]
@@ -307,6 +315,51 @@ class Probe:
         self._wait(done, request)
         return {"ok": True, "saves": saves, "start": start, "frames": frames[0],
                 "before": len(before), "ended": request_ended(request)}  # fmt: skip
+
+
+    def _logged_saves(
+        self, request: dict[str, Any], frames: list[int], count: int, stall: int
+    ) -> dict[str, Any]:
+        """watch_saves by the saves log alone: each line from `logged_from`
+        on is a save, counted at the frame it saved. Saves of frames from
+        before the probe counted any are left out ("before": how many): the
+        node may have started before the probe and saved already."""
+        ordinals = self.frame_ordinals[str(request["camera"])]
+        first = int(request["logged_from"])
+        saves: list[int] = []
+        before = [0]
+
+        def done() -> bool:
+            stamps = _saves_logged(request.get("saves_log"))[first + before[0] + len(saves):]
+            for stamp in stamps:
+                if len(saves) >= count:
+                    break
+                ordinal = _ordinal(ordinals, stamp)
+                if ordinal is None:
+                    break  # a frame not counted yet: its line again at the next look
+                if ordinal < 0 and not saves:
+                    before[0] += 1  # a frame from before the probe counted
+                else:
+                    saves.append(max(ordinal, 0))
+            last = saves[-1] if saves else request.get("last_save")
+            return len(saves) >= count or (last is not None and frames[0] - int(last) > stall)
+
+        self._wait(done, request)
+        return {"ok": True, "saves": saves, "frames": frames[0], "before": before[0],
+                "ended": request_ended(request)}  # fmt: skip
+
+
+def _ordinal(ordinals: Mapping[tuple[int, int], int], stamp: tuple[int, int]) -> int | None:
+    """The count of the camera's frame with `stamp`: -1 for a frame from
+    before the first one counted, None for one newer than the last one
+    counted (not counted yet); a frame the probe lost (the camera's queue is
+    10 deep) counts as the next one it has."""
+    if stamp in ordinals:
+        return ordinals[stamp]
+    if not ordinals or stamp > max(ordinals):
+        return None
+    later = [count for counted, count in ordinals.items() if counted > stamp]
+    return min(later) if stamp > min(ordinals) else -1
 
 
 def _saves_logged(path: object) -> list[tuple[int, int]]:
@@ -359,12 +412,36 @@ def handle(probe: Probe, request: dict[str, Any]) -> dict[str, Any]:
     return op(probe, request)
 
 
+def _requests(probe: Probe) -> Iterator[str]:
+    """The request lines on stdin as they come, the probe's node spinning
+    meanwhile: the camera's frames are counted between requests too (a
+    probe blocked on stdin lost frames from the camera's 10-deep queue, and
+    a node run kept from an earlier step's check saves some of them)."""
+    lines: queue.SimpleQueue[str | None] = queue.SimpleQueue()
+    wake = probe.node.create_guard_condition(lambda: None)
+
+    def read() -> None:
+        for line in sys.stdin:
+            lines.put(line)
+            wake.trigger()
+        lines.put(None)
+        wake.trigger()
+
+    threading.Thread(target=read, name="requests", daemon=True).start()
+    while True:
+        probe.graph.wait_until(lambda: not lines.empty(), None)
+        line = lines.get()
+        if line is None:
+            return
+        yield line
+
+
 def main() -> int:
     started = time.monotonic()
     probe = Probe()
     print(json.dumps({"ok": True, "ready": True, "s": time.monotonic() - started}), flush=True)
     try:
-        for line in sys.stdin:
+        for line in _requests(probe):
             if not line.strip():
                 continue
             request = json.loads(line)

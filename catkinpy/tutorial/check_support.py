@@ -22,11 +22,12 @@ NODE_TIMEOUT = 12.0
 TOPIC_TIMEOUT = 5.0
 PRINT_TIMEOUT = 5.0
 # The check's camera: small frames at a high rate, so that what the tutorial
-# counts in frames (a save every 100) comes quickly: 100 frames a second.
-# (200 Hz made steps 5 and 7 a second faster, but a check session then took
-# more of the 2 cores the test suite shares with a browser: not kept, see
-# docs/notes/tutorial-check-speed.md.)
-CAMERA_RATE = 100.0
+# counts in frames (a save every 100) comes quickly: 200 Hz, step 7's two
+# saves a second after the node's start, step 5's silence watched over 200
+# frames in one. A check's CPU is that of its processes' start-up: measured
+# with `time`, a check of step 7 took 2.0-2.5 s of CPU at 200 Hz and
+# 2.3-2.7 s at 100 Hz (docs/notes/tutorial-check-speed.md).
+CAMERA_RATE = 200.0
 SILENT_SECONDS = 200 / CAMERA_RATE  # of camera frames the node handles: 200 of them
 # How far two saves may come short of the node's period, in frames: 0.1 s of
 # them (what a save's service call may lag under load).

@@ -3,51 +3,134 @@ next: `tutorial next` and `tutorial list --check` check several steps in a
 row, and each step's session (session.py) started the graph probe, the
 simulated camera and image_saver again, a second or more each on a busy
 machine. A Checker keeps one session open for the steps that run the same
-simulation (the camera, or the ROSbot for the driving step): each step gets
-it with the learner's node runs of the step before stopped, its findings
-forgotten and its saved images removed, so that its checks see what they
-would see in a session of their own.
+simulation (the camera, or the ROSbot for the driving step).
+
+After a step that passed, the next step's checks take the learner's node
+runs it left running with the same arguments (the node is the same file, and
+it has passed every check so far), with the time it appeared: step 5's 200
+frames of silence or step 7's two saves have mostly gone by when their turn
+comes. After a step that did not pass the runs are stopped, their findings
+forgotten and the saved images removed, so that each step's checks see what
+they would see in a session of their own; and a step that fails with kept
+runs is checked again with new ones (checks.py), so that what it says is
+what `tutorial check` of that step alone says. image_saver starts with the
+session when a planned step needs it, so that the kept runs have had it from
+their start, as a step's own runs do.
 """
 
 from __future__ import annotations
 
 import os
-from collections.abc import Mapping
+from collections.abc import Collection, Mapping, Sequence
+from dataclasses import dataclass
 from pathlib import Path
 from types import TracebackType
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:  # loaded with the first session: `tutorial next` with nothing to check needs none
-    from catkinpy.tutorial.session import Session
+    from catkinpy.tutorial.session import Session, Started
+    from catkinpy.tutorial.steps import Step
+
+# A run of the learner's node: (package, executable), its ROS 1 arguments, and
+# whether it is hidden (a run whose output is what counts, under a name of its own).
+RunKey = tuple[tuple[str, ...], tuple[str, ...], bool]
+HIDDEN_RUN = "_catkinpy_check_run_"  # a leading _ keeps a node out of the probe's listings
+
+
+@dataclass
+class NodeRun:
+    """A run of the learner's node in a Checker's session: once it was seen,
+    the probe's answer (`found`) and when (`appeared`, time.monotonic())."""
+
+    started: Started
+    with_image_saver: bool  # image_saver was running before it started
+    saves_from: int  # lines in image_saver's saves log before it started
+    found: dict[str, Any] | None = None
+    appeared: float = 0.0
+    kept: bool = False  # it ran for an earlier step's checks
+
+
+def _needs(step: Step, what: str) -> bool:
+    return any(getattr(check.spec, what, False) for check in step.spec.checks if check.runtime)
 
 
 class Checker:
     def __init__(
-        self, workspace: Path, env: Mapping[str, str] | None = None, brightness: int | None = None
+        self,
+        workspace: Path,
+        env: Mapping[str, str] | None = None,
+        brightness: int | None = None,
+        steps: Sequence[Step] = (),
     ) -> None:
+        """`steps`: those it is going to check (image_saver starts with the
+        first camera session when one of them needs it)."""
         self.workspace = workspace
         self.env = dict(os.environ if env is None else env)
         self.brightness = brightness  # None: a random one for each session
         self._session: Session | None = None
         self._robot = False
+        self._image_saver = any(
+            _needs(step, "needs_image_saver") and not _needs(step, "needs_robot") for step in steps
+        )
+        self._runs: dict[RunKey, NodeRun] = {}
+        self._passed = False  # the last step's checks all passed: its runs may serve the next
 
-    def session(self, robot: bool, image_saver: bool) -> Session:
+    def session(self, robot: bool, image_saver: bool, runs: Collection[RunKey] = ()) -> Session:
         """The session for a step's runtime checks, ready for a new step,
         with what they share started (`robot`: the simulated ROSbot instead
-        of the camera; `image_saver`)."""
+        of the camera; `image_saver`). Of the node runs the step before left,
+        those among `runs` are kept when that step passed (see node_run)."""
         from catkinpy.tutorial.session import Session, random_brightness
 
         if self._session is not None and self._robot != robot:
             self.close()
         if self._session is not None:
-            _next_step(self._session)
+            self._runs = {
+                key: run for key, run in self._runs.items()
+                if self._passed and key in runs and run.started.exited() is None
+                and (run.with_image_saver or not image_saver)
+            }  # fmt: skip
+            kept = [run.started for run in self._runs.values()]
+            _next_step(self._session, kept, keep_saves=any(not key[2] for key in self._runs))
         else:
             chosen = random_brightness() if self.brightness is None else self.brightness
             self._session = Session(self.workspace, self.env, chosen)
             self._session.__enter__()
             self._robot = robot
-        _start_shared(self._session, robot, image_saver)
+        _start_shared(self._session, robot, image_saver or (self._image_saver and not robot))
+        self._passed = False
         return self._session
+
+    def node_run(self, session: Session, key: RunKey, position: int) -> NodeRun:
+        """The run `key` for the step's checks: the one kept from the step
+        before, else a new one (`position`: the run's place in the step)."""
+        kept = self._runs.get(key)
+        if kept is not None:
+            kept.kept = True
+            return kept
+        from catkinpy.tutorial.session import SAVE_SERVICE
+
+        (package, executable), args, hidden = key
+        # A hidden run saves nowhere: in a step's own session no image_saver
+        # runs for it, and the saves counted are the default run's.
+        extra = (
+            (f"__name:={HIDDEN_RUN}{position}", f"{SAVE_SERVICE}:=/{HIDDEN_RUN}/save")
+            if hidden else ()
+        )  # fmt: skip
+        running = {started.label for started in session.started if started.exited() is None}
+        saves_from = session.saves_logged()
+        started = session.start_node(package, executable, (*args, *extra))
+        run = NodeRun(started, "image_saver" in running, saves_from)
+        self._runs[key] = run
+        return run
+
+    def forget(self, run: NodeRun) -> None:
+        """The run stops with its step's checks: no later step takes it."""
+        self._runs = {key: kept for key, kept in self._runs.items() if kept is not run}
+
+    def step_done(self, passed: bool) -> None:
+        """The step's checks are over: `passed`, its runs may serve the next step."""
+        self._passed = passed
 
     @property
     def open_session(self) -> Session | None:
@@ -90,21 +173,26 @@ def _start_shared(session: Session, robot: bool, image_saver: bool) -> None:
         session.start_image_saver()
 
 
-def _next_step(session: Session) -> None:
+def _next_step(session: Session, kept: list[Started], keep_saves: bool) -> None:
     """Make the session fit for another step's checks: the learner's node
-    runs stopped, all at once (a run of the next step takes the node's
-    name), nothing found or saved remembered."""
+    runs but those `kept` stopped, all at once (a run of the next step takes
+    the node's name), nothing found remembered, and unless `keep_saves` (the
+    default run is kept: its count of saves is image_saver's) nothing saved."""
     import signal
 
     from catkinpy.process_groups import signal_group, wait_group
     from catkinpy.tutorial.session import NODE_LABEL, STOP_TIMEOUT
 
-    nodes = [s for s in session.started if s.label.startswith(NODE_LABEL) and s.exited() is None]
+    nodes = [
+        s for s in session.started
+        if s.label.startswith(NODE_LABEL) and s.exited() is None and s not in kept
+    ]  # fmt: skip
     for started in nodes:
         signal_group(started.popen, signal.SIGINT)
     for started in nodes:
         if wait_group(started.popen, STOP_TIMEOUT) is None:
             session.stop(started)
     session.findings.clear()
-    for image in session.image_files():
-        image.unlink(missing_ok=True)
+    if not keep_saves:
+        for image in session.image_files():
+            image.unlink(missing_ok=True)

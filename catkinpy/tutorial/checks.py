@@ -16,7 +16,6 @@ from __future__ import annotations
 import time
 from collections.abc import Callable, Mapping
 from pathlib import Path
-from typing import Any
 
 from catkinpy.tutorial.check_support import (
     NODE_TIMEOUT,
@@ -24,15 +23,14 @@ from catkinpy.tutorial.check_support import (
     not_checked,
     stopped_result,
 )
-from catkinpy.tutorial.checker import Checker
+from catkinpy.tutorial.checker import Checker, NodeRun, RunKey
 from catkinpy.tutorial.kind import RunContext, RuntimeKind, StaticContext, StaticKind
 from catkinpy.tutorial.result import CheckResult
 from catkinpy.tutorial.schema import Check
-from catkinpy.tutorial.session import CAMERA_TOPIC, Session, Started
+from catkinpy.tutorial.session import CAMERA_TOPIC, Session
 from catkinpy.tutorial.steps import Step
 
 DEFAULT_NODE = "/example_node"
-HIDDEN_RUN = "_catkinpy_check_run_"  # a leading _ keeps a node out of the probe's listings
 CAMERA_TIMEOUT = 15.0
 Run = tuple[tuple[str, ...], tuple[str, ...]]  # (package, executable), ROS 1 arguments
 
@@ -66,20 +64,25 @@ def _output_only(group: list[tuple[int, Check]]) -> bool:
 
 
 def _run_group(
-    session: Session, node: Started, node_name: str, source: Path | None,
+    session: Session, run: NodeRun, node_name: str, source: Path | None,
     group: list[tuple[int, Check]], name_needed: bool,
 ) -> dict[int, CheckResult]:  # fmt: skip
     """The results of a run's checks; `name_needed`: a later run takes the
     node's graph name, so this one is stopped first (else close() ends it
     with the others, once the results are out)."""
     results: dict[int, CheckResult] = {}
-    if _output_only(group):  # not in the graph under node_name: its output is what counts
-        found: dict[str, Any] = {"ok": True, "nodes": []}
-    else:
-        found = session.wait_node(node_name, node, NODE_TIMEOUT)
+    node = run.started
+    if run.found is None:
+        if _output_only(group):  # not in the graph under node_name: its output is what counts
+            run.found = {"ok": True, "nodes": []}
+        else:
+            run.found = session.wait_node(node_name, node, NODE_TIMEOUT)
+        run.appeared = time.monotonic()
+    found = run.found
     ctx = RunContext(
         session, node, node_name, bool(found.get("ok")), found.get("nodes", []), source,
-        appeared=time.monotonic(), findings=session.findings,
+        appeared=run.appeared, findings=session.findings,
+        saves_logged_from=run.saves_from if run.kept else None,
     )  # fmt: skip
     told_stop = False  # a result of this run already says why the node stopped
     for index, check in group:
@@ -110,6 +113,20 @@ def _runtime_results(
 ) -> list[CheckResult]:
     """`finish(results)` of the runtime checks, called before the processes
     are stopped (stopping them takes a second the learner need not wait)."""
+    results, kept = _evaluate_runs(ws, checks, checker)
+    if kept and not all(result.ok for result in results.values()):
+        # Not passed with runs kept from an earlier step: the step's own
+        # runs say what this step's check alone would say.
+        checker.step_done(False)
+        results, _ = _evaluate_runs(ws, checks, checker)
+    return finish(results)
+
+
+def _evaluate_runs(
+    ws: Path, checks: list[tuple[int, Check]], checker: Checker
+) -> tuple[dict[int, CheckResult], bool]:
+    """The results of the runtime checks, and whether a run kept from an
+    earlier step served them."""
     results: dict[int, CheckResult] = {}
     node_name = next(
         (c.args["name"] for _, c in checks if _runtime_kind(c).names_the_node), DEFAULT_NODE
@@ -117,34 +134,42 @@ def _runtime_results(
     runs: dict[Run, list[tuple[int, Check]]] = {}
     for index, check in checks:
         runs.setdefault((check.run, check.node_args), []).append((index, check))
-    session = checker.session(
-        robot=any(_runtime_kind(c).needs_robot for _, c in checks),
-        image_saver=any(_runtime_kind(c).needs_image_saver for _, c in checks),
-    )
     ordered = list(runs.items())
     # The first run, and every run that only prints, start now; the
     # others one after the other (they share the node's graph name).
-    early: dict[int, Started] = {}
-    for position, ((run, args), group) in enumerate(ordered):
-        if position == 0 or _output_only(group):
-            hidden = () if position == 0 else (f"__name:={HIDDEN_RUN}{position}",)
-            early[position] = session.start_node(run[0], run[1], (*args, *hidden))
-    camera = session.ask(
-        "topic", name=CAMERA_TOPIC, type="sensor_msgs/msg/Image", timeout=CAMERA_TIMEOUT
+    early_keys: dict[int, RunKey] = {
+        position: (run, args, position != 0)
+        for position, ((run, args), group) in enumerate(ordered)
+        if position == 0 or _output_only(group)
+    }
+    session = checker.session(
+        robot=any(_runtime_kind(c).needs_robot for _, c in checks),
+        image_saver=any(_runtime_kind(c).needs_image_saver for _, c in checks),
+        runs=set(early_keys.values()),
     )
+    early = {position: checker.node_run(session, key, position)
+             for position, key in early_keys.items()}  # fmt: skip
+    camera = session.ask(
+        "topic", name=CAMERA_TOPIC, type="sensor_msgs/msg/Image", timeout=CAMERA_TIMEOUT,
+        count_frames=True,
+    )  # fmt: skip
     for position, ((run, args), group) in enumerate(ordered):
         if not camera.get("ok"):
             why = "the simulated camera did not start"
             results.update({i: not_checked(c, node_name, why) for i, c in group})
             continue
-        node = early.get(position) or session.start_node(run[0], run[1], args)
+        node = early.get(position) or NodeRun(
+            session.start_node(run[0], run[1], args), with_image_saver=False, saves_from=0
+        )
         source = node_source(ws, run[0], run[1])
         # A stop takes a node a few tenths of a second: only when a run after it needs the name.
         name_needed = not _output_only(group) and any(
             later not in early for later in range(position + 1, len(ordered))
         )
+        if name_needed:
+            checker.forget(node)
         results.update(_run_group(session, node, node_name, source, group, name_needed))
-    return finish(results)
+    return results, any(run.kept for run in early.values())
 
 
 def run_checks(
@@ -194,7 +219,9 @@ def run_checks(
         return ordered
 
     if runtime and not blocked:
-        return _runtime_results(workspace, runtime, checker, finish)
+        ordered = _runtime_results(workspace, runtime, checker, finish)
+        checker.step_done(all(result.ok for result in ordered))
+        return ordered
     node = next(
         (c.args["name"] for _, c in runtime if _runtime_kind(c).names_the_node), DEFAULT_NODE
     )

@@ -100,6 +100,10 @@ class RunContext:
     # the next, Session.findings): e.g. "stuck" (the node stopped answering),
     # so that they need not wait to find it again.
     findings: dict[str, str] = field(default_factory=dict)
+    # A run kept from an earlier step's check that passed (checker.py): it
+    # appeared then, and its saves are the lines of image_saver's saves log
+    # from this one on. None: a run of this step.
+    saves_logged_from: int | None = None
 
     def ask(self, op: str, **request: Any) -> dict[str, Any]:
         """A probe request about this run: its waiting ends with the node's process."""

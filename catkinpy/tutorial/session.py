@@ -261,6 +261,13 @@ class Session:
                 return match or regex.search(started.output())
             time.sleep(0.1)
 
+    def saves_logged(self) -> int:
+        """The saves image_saver has logged so far (complete lines of its log)."""
+        try:
+            return self.saves_log.read_bytes().count(b"\n")
+        except FileNotFoundError:
+            return 0
+
     def image_files(self) -> list[Path]:
         return sorted(p for p in self.images.iterdir() if not p.name.startswith("."))
 

@@ -88,8 +88,14 @@ def test_clicking_a_topic_or_a_node_shows_what_it_is_and_rates_label_edges(
     page.click("#opt-rates")
     rates = page.locator("#graph-viewport text.rate")
     wait_for(lambda: rates.count() >= 2, 20, what="rate labels on the edges")
-    hertz = [float(text.split()[0]) for text in rates.all_text_contents()]
-    assert max(hertz) > 5.0, hertz
+
+    def hertz() -> list[float]:
+        return [float(text.split()[0]) for text in rates.all_text_contents()]
+
+    # The labels are the rates received over the last seconds: on a machine
+    # whose two cores are busy the camera and the node publish slower for a
+    # while (3.3 Hz once for a 30 Hz camera); the camera's own rate comes back.
+    wait_for(lambda: max(hertz(), default=0.0) > 5.0, 20, what="a rate label over 5 Hz")
     save_screenshot(page, "web-graph")
     page.click(f'g.node[id="node:{NODE}"]')
     wait_for(lambda: "Pid:" in (page.text_content("#details pre.info") or ""), 20,

@@ -15,6 +15,7 @@ from collections.abc import Mapping
 from typing import TYPE_CHECKING, Any
 
 from catkinpy.tutorial.check_support import (
+    CAMERA_RATE,
     IMAGES_TIMEOUT,
     PERIOD_SLACK,
     endpoints,
@@ -35,8 +36,8 @@ if TYPE_CHECKING:
 # stuck after it is found by a ping at once; this is for one that runs on
 # but calls no more, and must not catch a slow one: a node handling frames
 # in a spin_once loop may see a quarter of them, its period 400+ frames).
-# 10 periods of 100 frames: 10 s of the check's camera.
-STALL_PERIODS = 10
+# 10 s of the check's camera, in periods of 100 frames.
+STALL_PERIODS = round(10 * CAMERA_RATE / 100)
 
 
 def _period(check: Check) -> int:
@@ -105,7 +106,9 @@ def evaluate(check: Check, ctx: RunContext) -> CheckResult:
 class _Watch:
     """The saves image_saver makes, one probe request each, the node pinged
     after every one: a node stuck in a blocking call is found at once, not
-    after a stall of many frames."""
+    after a stall of many frames. For a node run kept from an earlier
+    step's check the saves it made before count too: they are the lines of
+    image_saver's saves log since it started (RunContext.saves_logged_from)."""
 
     def __init__(self, ctx: RunContext, stall: int, timeout: float) -> None:
         self.ctx, self.stall = ctx, stall
@@ -116,6 +119,7 @@ class _Watch:
         """The probe's camera frame count at each of up to `wanted` saves,
         and the stuck hint if the node got stuck."""
         saves: list[int] = []
+        kept_from = self.ctx.saves_logged_from
         while len(saves) < wanted:
             left = self.deadline - time.monotonic()
             if left <= 0:
@@ -125,9 +129,14 @@ class _Watch:
                 saves_log=str(self.ctx.session.saves_log),
                 count=1, last_save=saves[-1] if saves else None, stall_frames=self.stall,
                 timeout=left,
+                logged_from=None if kept_from is None else kept_from + max(self.earlier, 0)
+                + len(saves),
             )  # fmt: skip
-            if self.earlier < 0:
-                self.earlier = int(answer.get("before", 0))
+            before = int(answer.get("before", 0))
+            if kept_from is not None:  # saves of frames the probe did not count, left out
+                self.earlier = max(self.earlier, 0) + before
+            elif self.earlier < 0:  # files there before the first request
+                self.earlier = before
             if not answer.get("saves"):
                 break
             saves.append(int(answer["saves"][0]))

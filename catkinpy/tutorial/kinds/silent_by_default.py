@@ -50,7 +50,8 @@ def evaluate(check: Check, ctx: RunContext) -> CheckResult:
 KIND = RuntimeKind(
     name="silent_by_default",
     doc="`silent_by_default: PATTERN` or `{pattern, seconds}`: run without parameters, "
-    "the node prints no line matching PATTERN for SECONDS (2: 200 frames of the check's camera) "
+    f"the node prints no line matching PATTERN for SECONDS ({SILENT_SECONDS:g}: 200 frames of the "
+    "check's camera) "
     "after it joined the graph",
     required=("pattern",),
     optional=("seconds",),
