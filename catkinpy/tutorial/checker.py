@@ -28,6 +28,7 @@ from types import TracebackType
 from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:  # loaded with the first session: `tutorial next` with nothing to check needs none
+    from catkinpy.tutorial.schema import Check
     from catkinpy.tutorial.session import Session, Started
     from catkinpy.tutorial.steps import Step
 
@@ -48,6 +49,20 @@ class NodeRun:
     found: dict[str, Any] | None = None
     appeared: float = 0.0
     kept: bool = False  # it ran for an earlier step's checks
+
+
+def early_runs(checks: Sequence[Check]) -> dict[int, RunKey]:
+    """The runs of a step's runtime checks that start with its session, by
+    their place among its runs (the first, and every run that only prints;
+    the others start one after the other: they share the node's graph name)."""
+    runs: dict[tuple[tuple[str, ...], tuple[str, ...]], list[Check]] = {}
+    for check in checks:
+        runs.setdefault((check.run, check.node_args), []).append(check)
+    return {
+        position: (run, args, position != 0)
+        for position, ((run, args), group) in enumerate(runs.items())
+        if position == 0 or all(getattr(check.spec, "output_only", False) for check in group)
+    }
 
 
 def _needs(step: Step, what: str) -> bool:
@@ -74,6 +89,14 @@ class Checker:
         )
         self._runs: dict[RunKey, NodeRun] = {}
         self._passed = False  # the last step's checks all passed: its runs may serve the next
+        # The hidden runs of the steps planned start with the first session:
+        # the node's start is then over when their step comes.
+        self._planned = [
+            key for step in steps if not _needs(step, "needs_robot")
+            for key in early_runs([check for check in step.spec.checks if check.runtime]).values()
+            if key[2]
+        ]  # fmt: skip
+        self._hidden = 0  # hidden runs started: each has a name of its own
 
     def session(self, robot: bool, image_saver: bool, runs: Collection[RunKey] = ()) -> Session:
         """The session for a step's runtime checks, ready for a new step,
@@ -84,37 +107,48 @@ class Checker:
 
         if self._session is not None and self._robot != robot:
             self.close()
-        if self._session is not None:
+        new = self._session is None
+        if self._session is None:
+            chosen = random_brightness() if self.brightness is None else self.brightness
+            self._session = Session(self.workspace, self.env, chosen)
+            self._session.__enter__()
+            self._robot = robot
+        else:
             self._runs = {
                 key: run for key, run in self._runs.items()
                 if self._passed and key in runs and run.started.exited() is None
                 and (run.with_image_saver or not image_saver)
             }  # fmt: skip
-            kept = [run.started for run in self._runs.values()]
-            _next_step(self._session, kept, keep_saves=any(not key[2] for key in self._runs))
-        else:
-            chosen = random_brightness() if self.brightness is None else self.brightness
-            self._session = Session(self.workspace, self.env, chosen)
-            self._session.__enter__()
-            self._robot = robot
+            _next_step(
+                self._session,
+                kept=[run.started for run in self._runs.values()],
+                keep_saves=any(not key[2] for key in self._runs),
+            )
         _start_shared(self._session, robot, image_saver or (self._image_saver and not robot))
+        if new and not robot:
+            for planned in dict.fromkeys(self._planned):
+                self._start_run(self._session, planned)
         self._passed = False
         return self._session
 
-    def node_run(self, session: Session, key: RunKey, position: int) -> NodeRun:
+    def node_run(self, session: Session, key: RunKey) -> NodeRun:
         """The run `key` for the step's checks: the one kept from the step
-        before, else a new one (`position`: the run's place in the step)."""
-        kept = self._runs.get(key)
-        if kept is not None:
-            kept.kept = True
-            return kept
+        before (or started for it with the session), else a new one."""
+        run = self._runs.get(key)
+        if run is not None:
+            run.kept = run.found is not None  # seen by an earlier step's checks
+            return run
+        return self._start_run(session, key)
+
+    def _start_run(self, session: Session, key: RunKey) -> NodeRun:
         from catkinpy.tutorial.session import SAVE_SERVICE
 
         (package, executable), args, hidden = key
         # A hidden run saves nowhere: in a step's own session no image_saver
         # runs for it, and the saves counted are the default run's.
+        self._hidden += hidden
         extra = (
-            (f"__name:={HIDDEN_RUN}{position}", f"{SAVE_SERVICE}:=/{HIDDEN_RUN}/save")
+            (f"__name:={HIDDEN_RUN}{self._hidden}", f"{SAVE_SERVICE}:=/{HIDDEN_RUN}/save")
             if hidden else ()
         )  # fmt: skip
         running = {started.label for started in session.started if started.exited() is None}
@@ -177,7 +211,10 @@ def _next_step(session: Session, kept: list[Started], keep_saves: bool) -> None:
     """Make the session fit for another step's checks: the learner's node
     runs but those `kept` stopped, all at once (a run of the next step takes
     the node's name), nothing found remembered, and unless `keep_saves` (the
-    default run is kept: its count of saves is image_saver's) nothing saved."""
+    default run is kept: its count of saves is image_saver's) nothing saved.
+    A stop is SIGINT, not SIGKILL: a participant killed in the graph held up
+    the camera's frames to an image_saver started after it for 1-2 s (its
+    first two save requests then made one file)."""
     import signal
 
     from catkinpy.process_groups import signal_group, wait_group

@@ -23,7 +23,7 @@ from catkinpy.tutorial.check_support import (
     not_checked,
     stopped_result,
 )
-from catkinpy.tutorial.checker import Checker, NodeRun, RunKey
+from catkinpy.tutorial.checker import Checker, NodeRun, early_runs
 from catkinpy.tutorial.kind import RunContext, RuntimeKind, StaticContext, StaticKind
 from catkinpy.tutorial.result import CheckResult
 from catkinpy.tutorial.schema import Check
@@ -135,20 +135,13 @@ def _evaluate_runs(
     for index, check in checks:
         runs.setdefault((check.run, check.node_args), []).append((index, check))
     ordered = list(runs.items())
-    # The first run, and every run that only prints, start now; the
-    # others one after the other (they share the node's graph name).
-    early_keys: dict[int, RunKey] = {
-        position: (run, args, position != 0)
-        for position, ((run, args), group) in enumerate(ordered)
-        if position == 0 or _output_only(group)
-    }
+    early_keys = early_runs([check for _, check in checks])
     session = checker.session(
         robot=any(_runtime_kind(c).needs_robot for _, c in checks),
         image_saver=any(_runtime_kind(c).needs_image_saver for _, c in checks),
         runs=set(early_keys.values()),
     )
-    early = {position: checker.node_run(session, key, position)
-             for position, key in early_keys.items()}  # fmt: skip
+    early = {position: checker.node_run(session, key) for position, key in early_keys.items()}
     camera = session.ask(
         "topic", name=CAMERA_TOPIC, type="sensor_msgs/msg/Image", timeout=CAMERA_TIMEOUT,
         count_frames=True,

@@ -184,8 +184,10 @@ class Session:
             "_save_all_image:=false", f"_filename_format:={self.images}/image%04d.%s",
             "image:=/camera/rgb/image_raw",
         ]  # fmt: skip
-        # Each save's frame stamp: the probe counts the frames between saves by it.
-        env = {**self.env, "CATKINPY_SAVES_LOG": str(self.saves_log)}
+        # Each save's frame stamp: the probe counts the frames between saves by
+        # it; and ~save offered once frames come (see image_saver.py).
+        env = {**self.env, "CATKINPY_SAVES_LOG": str(self.saves_log),
+               "CATKINPY_SAVE_WITH_FRAMES": "1"}  # fmt: skip
         return self._start("image_saver", self._bundled("image_view", "image_saver", args), env)
 
     def start_node(self, package: str, executable: str, args: Sequence[str]) -> Started:

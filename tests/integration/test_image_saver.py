@@ -186,6 +186,28 @@ def test_the_saves_log_names_each_file_and_the_stamp_of_its_frame(
     assert "Traceback" not in saver.output()
 
 
+def test_for_the_checks_save_is_offered_once_frames_come(
+    procs: ProcessGroup, graph: GraphProbe, tmp_path: Path
+) -> None:
+    # A check's image_saver: the camera may reach it a second or two after the
+    # node asking for saves, and two saves asked for before its first frame
+    # made one file; without a frame it offers no ~save, and the tutorial's
+    # node (service_is_ready) does not ask.
+    fmt = str(tmp_path / "shots" / "image%04d.%s")
+    procs.start(saver_argv(save_all_image=False, filename_format=fmt),
+                env={**procs.env, "CATKINPY_SAVE_WITH_FRAMES": "1"})  # fmt: skip
+    graph.wait_for_node("/image_saver")
+    graph.wait_for_condition(lambda: graph.node.count_subscribers("/camera/rgb/image_raw") >= 1,
+                             10, "image_saver subscribed")  # fmt: skip
+    assert "/image_saver/save" not in graph.services()
+    procs.start(camera_argv(pattern="constant", brightness=50, rate=30))
+    graph.wait_for_condition(lambda: "/image_saver/save" in graph.services(), 15,
+                             "/image_saver/save offered")  # fmt: skip
+    call_save(graph)
+    wait_for(lambda: len(images_in(tmp_path / "shots")) == 1 if (tmp_path / "shots").is_dir()
+             else False, 10, what="one image saved")  # fmt: skip
+
+
 def test_frames_of_a_best_effort_camera_are_saved(
     procs: ProcessGroup, graph: GraphProbe, tmp_path: Path
 ) -> None:

@@ -28,7 +28,10 @@ reported once and the node keeps running.
 With CATKINPY_SAVES_LOG set to a file, each save also appends a line
 `FILE SEC NANOSEC` there: the header stamp of the frame saved. catkinpy's
 tutorial checks count the camera's frames between two saves by it, exactly,
-however late a file appears.
+however late a file appears. With CATKINPY_SAVE_WITH_FRAMES=1 (the checks
+set it too) ~save is offered only once frames arrive: the camera may reach a
+new image_saver a second or two after the node that asks for saves, and two
+saves asked for before the first frame made one file.
 """
 
 from catkinpy.bundled import node_support  # noqa: I001 (first: quiet signals while loading)
@@ -57,6 +60,7 @@ from catkinpy.bundled.image_files import (
 )
 
 SAVES_LOG = os.environ.get("CATKINPY_SAVES_LOG", "")  # see above
+SAVE_WITH_FRAMES = os.environ.get("CATKINPY_SAVE_WITH_FRAMES") == "1"  # see above
 # ROS 1's defaults; also what a parameter reads as after `catkinpy param delete`.
 DEFAULTS: dict[str, Any] = {
     "save_all_image": True,
@@ -98,7 +102,9 @@ class ImageSaver(Node):
         self.subscription = self.create_subscription(
             Image, "image", self.frame_callback, qos, raw=True
         )
-        self.save_service = self.create_service(Empty, "~/save", self.save_callback)
+        self.save_service: Any = None
+        if not SAVE_WITH_FRAMES:
+            self.save_service = self.create_service(Empty, "~/save", self.save_callback)
         node_support.on_parameter_change(self, DEFAULTS, self.reconfigure)
         # Pillow and its writers load now, beside the spinning node, not inside
         # the first save (0.1 s of CPU, 0.5 s on a busy machine): a first save
@@ -111,6 +117,8 @@ class ImageSaver(Node):
         return response
 
     def frame_callback(self, frame: bytes) -> None:
+        if self.save_service is None:  # SAVE_WITH_FRAMES: the first frame came
+            self.save_service = self.create_service(Empty, "~/save", self.save_callback)
         if self.save_all_image or self.save_requested:
             self.image_callback(deserialize_message(frame, Image))
 
