@@ -110,7 +110,11 @@ def _until(condition: Any, what: str, timeout: float = TIMEOUT) -> None:
         time.sleep(0.005)
 
 
-def _one_run(ws: Path, env: dict[str, str], probe: _Probe, log: Path) -> tuple[float, float]:
+def _one_run(
+    ws: Path, env: dict[str, str], probe: _Probe, log: Path
+) -> tuple[float, float, str | None]:
+    """(up, down, what went wrong): a launch that did not end cleanly (a node
+    needing SIGKILL) is a slow stop in the row, its log's last lines printed."""
     try:  # a node that left without saying so stays in the graph until its lease ends
         _until(lambda: not (set(NODES) & probe.names()), "the last run's nodes to leave", 10)
     except RuntimeError:
@@ -136,8 +140,11 @@ def _one_run(ws: Path, env: dict[str, str], probe: _Probe, log: Path) -> tuple[f
                 launch.kill()
                 launch.wait()
     if launch.returncode != 0:
-        raise RuntimeError(f"bench_launch: launch exited {launch.returncode}: {log.read_text()}")
-    return up, down
+        tail = "\n".join(log.read_text(errors="replace").splitlines()[-8:])
+        print(f"bench_launch: launch exited {launch.returncode} after Ctrl-C:\n{tail}",
+              file=sys.stderr)  # fmt: skip
+        return up, down, f"exit {launch.returncode}"
+    return up, down, None
 
 
 def run() -> list[Result]:
@@ -161,11 +168,13 @@ def run() -> list[Result]:
             runs = [_one_run(ws, env, probe, home / f"launch{i}.log") for i in range(repeat)]
         finally:
             probe.close()
-    ups, downs = [u for u, _ in runs], [d for _, d in runs]
+    ups, downs = [u for u, _, _ in runs], [d for _, d, _ in runs]
+    unclean = [why for _, _, why in runs if why is not None]
+    stops = f"; {len(unclean)} of {repeat} not clean ({', '.join(unclean)})" if unclean else ""
     return [
         Result("launch tutorial_2: nodes, topics, service seen (median)",
                statistics.median(ups), limit=1.5,
                note=f"max {max(ups):.2f} s of {repeat}; ROS 1: {ROS1_LAUNCH}"),
         Result("launch tutorial_2: SIGINT to all gone (max)", max(downs), limit=0.5,
-               note=f"median {statistics.median(downs):.2f} s of {repeat}"),
+               note=f"median {statistics.median(downs):.2f} s of {repeat}{stops}"),
     ]  # fmt: skip
