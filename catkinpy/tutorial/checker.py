@@ -34,6 +34,7 @@ if TYPE_CHECKING:  # loaded with the first session: `tutorial next` with nothing
 
 # A run of the learner's node: (package, executable), its ROS 1 arguments, and
 # whether it is hidden (a run whose output is what counts, under a name of its own).
+Run = tuple[tuple[str, ...], tuple[str, ...]]  # (package, executable), ROS 1 arguments
 RunKey = tuple[tuple[str, ...], tuple[str, ...], bool]
 HIDDEN_RUN = "_catkinpy_check_run_"  # a leading _ keeps a node out of the probe's listings
 
@@ -51,17 +52,29 @@ class NodeRun:
     kept: bool = False  # it ran for an earlier step's checks
 
 
-def early_runs(checks: Sequence[Check]) -> dict[int, RunKey]:
+def run_groups(checks: Sequence[tuple[int, Check]]) -> list[tuple[Run, list[tuple[int, Check]]]]:
+    """A step's runtime checks (with their places in step.yaml) by the run
+    they look at, in the order the runs first appear: the node runs once per
+    distinct argument list."""
+    runs: dict[Run, list[tuple[int, Check]]] = {}
+    for index, check in checks:
+        runs.setdefault((check.run, check.node_args), []).append((index, check))
+    return list(runs.items())
+
+
+def output_only(group: Sequence[tuple[int, Check]]) -> bool:
+    """Whether only the run's output counts (it runs under a name of its own)."""
+    return all(getattr(check.spec, "output_only", False) for _, check in group)
+
+
+def early_runs(checks: Sequence[tuple[int, Check]]) -> dict[int, RunKey]:
     """The runs of a step's runtime checks that start with its session, by
     their place among its runs (the first, and every run that only prints;
     the others start one after the other: they share the node's graph name)."""
-    runs: dict[tuple[tuple[str, ...], tuple[str, ...]], list[Check]] = {}
-    for check in checks:
-        runs.setdefault((check.run, check.node_args), []).append(check)
     return {
         position: (run, args, position != 0)
-        for position, ((run, args), group) in enumerate(runs.items())
-        if position == 0 or all(getattr(check.spec, "output_only", False) for check in group)
+        for position, ((run, args), group) in enumerate(run_groups(checks))
+        if position == 0 or output_only(group)
     }
 
 
@@ -93,7 +106,9 @@ class Checker:
         # the node's start is then over when their step comes.
         self._planned = [
             key for step in steps if not _needs(step, "needs_robot")
-            for key in early_runs([check for check in step.spec.checks if check.runtime]).values()
+            for key in early_runs(
+                [(index, check) for index, check in enumerate(step.spec.checks) if check.runtime]
+            ).values()
             if key[2]
         ]  # fmt: skip
         self._hidden = 0  # hidden runs started: each has a name of its own

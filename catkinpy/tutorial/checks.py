@@ -23,7 +23,7 @@ from catkinpy.tutorial.check_support import (
     not_checked,
     stopped_result,
 )
-from catkinpy.tutorial.checker import Checker, NodeRun, early_runs
+from catkinpy.tutorial.checker import Checker, NodeRun, early_runs, output_only, run_groups
 from catkinpy.tutorial.kind import RunContext, RuntimeKind, StaticContext, StaticKind
 from catkinpy.tutorial.result import CheckResult
 from catkinpy.tutorial.schema import Check
@@ -32,7 +32,6 @@ from catkinpy.tutorial.steps import Step
 
 DEFAULT_NODE = "/example_node"
 CAMERA_TIMEOUT = 15.0
-Run = tuple[tuple[str, ...], tuple[str, ...]]  # (package, executable), ROS 1 arguments
 
 
 def _runtime_kind(check: Check) -> RuntimeKind:
@@ -59,10 +58,6 @@ def node_source(workspace: Path, package: str, executable: str) -> Path | None:
     return next((exe.source for exe in info.executables if exe.name == executable), None)
 
 
-def _output_only(group: list[tuple[int, Check]]) -> bool:
-    return all(_runtime_kind(check).output_only for _, check in group)
-
-
 def _run_group(
     session: Session, run: NodeRun, node_name: str, source: Path | None,
     group: list[tuple[int, Check]], name_needed: bool,
@@ -73,7 +68,7 @@ def _run_group(
     results: dict[int, CheckResult] = {}
     node = run.started
     if run.found is None:
-        if _output_only(group):  # not in the graph under node_name: its output is what counts
+        if output_only(group):  # not in the graph under node_name: its output is what counts
             run.found = {"ok": True, "nodes": []}
         else:
             run.found = session.wait_node(node_name, node, NODE_TIMEOUT)
@@ -131,11 +126,8 @@ def _evaluate_runs(
     node_name = next(
         (c.args["name"] for _, c in checks if _runtime_kind(c).names_the_node), DEFAULT_NODE
     )
-    runs: dict[Run, list[tuple[int, Check]]] = {}
-    for index, check in checks:
-        runs.setdefault((check.run, check.node_args), []).append((index, check))
-    ordered = list(runs.items())
-    early_keys = early_runs([check for _, check in checks])
+    ordered = run_groups(checks)
+    early_keys = early_runs(checks)
     session = checker.session(
         robot=any(_runtime_kind(c).needs_robot for _, c in checks),
         image_saver=any(_runtime_kind(c).needs_image_saver for _, c in checks),
@@ -156,7 +148,7 @@ def _evaluate_runs(
         )
         source = node_source(ws, run[0], run[1])
         # A stop takes a node a few tenths of a second: only when a run after it needs the name.
-        name_needed = not _output_only(group) and any(
+        name_needed = not output_only(group) and any(
             later not in early for later in range(position + 1, len(ordered))
         )
         if name_needed:
