@@ -114,6 +114,19 @@ CASES: dict[str, Case] = {
             "(it is stuck)", DEADLOCK % 34,
         ),), first_only=True, alternatives=((BRIGHTNESS_STUCK, DEADLOCK % 34),),
     ),
+    # Checked at step 5: stuck before the parameter check (0.5 s after its first
+    # frame at 200 Hz), or after it and then when the parameter is set; said
+    # so, not "declares none of its own" or "declare the parameter first".
+    "1 blocking client.call in the image callback, at step 5": Case(
+        "blocking_call_in_callback", "05", ((
+            "/example_node should declare the parameter print_brightness, but your node "
+            "answers no request (it is stuck)", DEADLOCK % 28,
+        ),), first_only=True, alternatives=((
+            "after catkinpy param set /example_node/print_brightness true the node should "
+            'print "Brightness: N", but your node answers no request (it is stuck)',
+            DEADLOCK % 28,
+        ),),
+    ),
     "2 a save on every frame": Case(
         "save_every_frame", "07", ((
             SAVES_2 + "the saves came {n} camera frames apart",

@@ -16,6 +16,7 @@ from catkinpy.tutorial.check_support import (
     node_stopped,
     passed,
     readable,
+    stuck_result,
     wait_until,
     yaml_text,
 )
@@ -47,6 +48,8 @@ def evaluate(check: Check, ctx: RunContext) -> CheckResult:
     before = len(ctx.node.output())
     answer = ctx.ask("set_param", node=ctx.node_name, name=name, value=value)
     if not answer.get("ok"):
+        if (stuck := stuck_result(check, ctx)) is not None:
+            return stuck  # not "declare the parameter first"
         seen = f"setting it failed: {answer.get('error')}"
         hint = f'declare the parameter first: self.declare_parameter("{name}", False)'
         return failed_or_stopped(check, ctx, seen, hint)

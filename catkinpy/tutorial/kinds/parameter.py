@@ -5,7 +5,13 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
-from catkinpy.tutorial.check_support import TOPIC_TIMEOUT, failed_or_stopped, passed, yaml_text
+from catkinpy.tutorial.check_support import (
+    TOPIC_TIMEOUT,
+    failed_or_stopped,
+    passed,
+    stuck_result,
+    yaml_text,
+)
 from catkinpy.tutorial.kind import RunContext, RuntimeKind, package_files
 from catkinpy.tutorial.result import CheckResult
 
@@ -22,6 +28,10 @@ def evaluate(check: Check, ctx: RunContext) -> CheckResult:
     answer = ctx.ask("param", node=ctx.node_name, name=name, timeout=TOPIC_TIMEOUT)
     default = check.args.get("default", False)
     if not answer.get("ok"):
+        # A node stuck in a callback lists no parameter either: "declares none"
+        # would send the learner the wrong way.
+        if (stuck := stuck_result(check, ctx)) is not None:
+            return stuck
         others = [n for n in answer.get("names", []) if n not in ("use_sim_time",)]
         seen = "it declares " + (f"only {', '.join(others)}" if others else "none of its own")
         hint = (
