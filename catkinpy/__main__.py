@@ -6,11 +6,16 @@ from typing import NoReturn
 
 
 def main() -> NoReturn:
-    from catkinpy.cli.app import run
     from catkinpy.cli.output_files import track_stdout
+    from catkinpy.cli.run_direct import run_without_typer
 
     track_stdout()
-    exit_process(run(sys.argv[1:]))
+    code = run_without_typer(sys.argv[1:])  # `run PKG EXE ...`: the node, at once
+    if code is None:
+        from catkinpy.cli.app import run
+
+        code = run(sys.argv[1:])
+    exit_process(code)
 
 
 def exit_process(code: int) -> NoReturn:

@@ -65,9 +65,14 @@ def main() -> NoReturn:
         print(f"catkinpy: error: {program!r} is not one of catkinpy's programs", file=sys.stderr)
         print(f"hint: run one of: {names}", file=sys.stderr)
         exit_process(2)
-    from catkinpy.cli.app import run
+    from catkinpy.cli.run_direct import run_without_typer
 
-    exit_process(run(argv))
+    code = run_without_typer(argv)  # `rosrun PKG EXE ...`: the node, at once
+    if code is None:
+        from catkinpy.cli.app import run
+
+        code = run(argv)
+    exit_process(code)
 
 
 def scripts_dir() -> Path:

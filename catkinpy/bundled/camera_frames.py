@@ -22,15 +22,16 @@ Patterns (parameter `pattern`):
 - a `folder` of .png/.jpg/.jpeg files: played in name order, looping, each
   resized to width x height.
 
-No rclpy here: the camera node asks a FrameSource for frame k.
+No rclpy here: the camera node asks a FrameSource for frame k. numpy (and
+Pillow, for a folder) is imported where frames are made, not with this
+module: the camera creates its node first, so its DDS discovery runs while
+numpy loads (~50 ms), not after (camera.py).
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
-
-import numpy
 
 PATTERNS = ("constant", "moving", "noise")
 NOISE_SEED = 20180611  # fixed: the same frame every time, for a given size
@@ -126,6 +127,8 @@ class FrameSource:
     def _moving_row(self, k: int) -> bytes:
         row = self._rows.get(k)
         if row is None:
+            import numpy
+
             level = moving_level(k)
             contrast = min(level, 255 - level, MAX_CONTRAST)
             columns = numpy.arange(self.config.width) - STRIPE_STEP * k
@@ -152,6 +155,8 @@ def noise_contrast(brightness: int) -> int:
 def noise_frame(size: int, brightness: int) -> bytes:
     """`size` bytes averaging exactly `brightness`, none of them equal to it
     (but one when `size` is odd), in a fixed shuffled order."""
+    import numpy
+
     contrast = noise_contrast(brightness)
     half = size // 2
     values = numpy.full(size, brightness, dtype=numpy.uint8)

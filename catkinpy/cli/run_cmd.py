@@ -10,6 +10,8 @@ from __future__ import annotations
 
 import typer
 
+from catkinpy.cli.run_direct import run_node
+
 HELP = (
     "Run an executable of a package (mirrors rosrun).\n\n"
     "ROS 1 argument forms are translated: _param:=value sets a private parameter, "
@@ -18,42 +20,6 @@ HELP = (
     "command (gdb, valgrind, python3 -m pdb), as rosrun's does.\n\n"
     "Example: catkinpy run tutorial_pkg tutorial_pkg_node _print_brightness:=true"
 )
-
-
-def run_node(
-    package_name: str, executable: str, args: list[str], prefix: str = "", debug: bool = False
-) -> None:
-    """Find the node and exec it; returns only by raising CatkinpyError."""
-    import os
-    import shlex
-
-    from catkinpy.errors import UsageError
-    from catkinpy.ros.nodes.start import exec_node
-    from catkinpy.workspace.index import find_package
-    from catkinpy.workspace.node_lookup import find_node
-
-    try:
-        prefix_words = shlex.split(prefix)
-    except ValueError as error:
-        raise UsageError(
-            f"--prefix {prefix!r}: {error}",
-            hint="quote the prefix as one word: --prefix 'gdb -ex run --args'",
-        ) from None
-    package = find_package(package_name)
-    if debug:
-        print(f"[rosrun] Looking in package dir: {package.path}")
-    target = find_node(package, executable)
-    if prefix_words and not os.path.basename(prefix_words[0]).startswith("python"):
-        from catkinpy.ros.nodes.start import prefix_program
-
-        prefix_program(prefix_words[0], os.environ)  # its error before anything starts
-    from catkinpy.ros.daemon.client import start_in_background
-
-    start_in_background()  # so the `rosnode list` typed next answers at once
-    exec_node(
-        str(target.path), args, python=target.python, who="catkinpy run",
-        package_folder=package.path, prefix=prefix_words, debug=debug,
-    )  # fmt: skip
 
 
 def register(app: typer.Typer) -> None:

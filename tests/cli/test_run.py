@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import json
 import os
+import subprocess
 import sys
 from pathlib import Path
 
@@ -179,6 +180,41 @@ def test_start_imports_no_rclpy(workspace: Path) -> None:
     assert "catkinpy.workspace.node_lookup" in imported  # the catkinpy process is logged
     heavy = {"rclpy", "numpy", "jinja2", "yaml"}  # lxml is fine: package.xml is read
     assert not {name.split(".")[0] for name in imported} & heavy
+
+
+def _imported(err: str) -> set[str]:
+    """The top-level modules a PYTHONPROFILEIMPORTTIME run logged."""
+    return {line.rsplit("|", 1)[-1].strip().split(".")[0] for line in err.splitlines()}
+
+
+def test_plain_run_skips_typer_with_typers_errors(
+    workspace: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """`run PKG EXE ...` with no option first runs without typer (~35 ms of
+    the wait for `rosrun astra_launch camera`), from `catkinpy` and from the
+    `rosrun` program; its errors are those of typer's path, line for line."""
+    env = dict(os.environ, PYTHONPROFILEIMPORTTIME="1")
+    plain = _run_sub(workspace, "demo_pkg", "demo_pkg_echo", "--", "--help", env=env)
+    assert plain.code == 0, plain.err
+    assert json.loads(plain.out.splitlines()[-1])["argv"] == ["--", "--help"]
+    assert "typer" not in _imported(plain.err)
+    rosrun = subprocess.run(
+        [str(Path(sys.executable).parent / "rosrun"), "demo_pkg", "demo_pkg_echo", "r"],
+        env=env, cwd=workspace, capture_output=True, text=True, timeout=30, check=False,
+    )  # fmt: skip
+    assert rosrun.returncode == 0, rosrun.stderr
+    assert json.loads(rosrun.stdout)["argv"] == ["r"]
+    assert "typer" not in _imported(rosrun.stderr)
+    # An option before PKG goes through typer, and hands the node the same words.
+    debug = _run_sub(workspace, "--debug", "demo_pkg", "demo_pkg_echo", "--", "--help", env=env)
+    assert debug.code == 0, debug.err
+    assert json.loads(debug.out.splitlines()[-1])["argv"] == ["--", "--help"]
+    assert "typer" in _imported(debug.err)
+    for argv in (["demo_pkk", "x"], ["demo_pkg", "nope"], ["demo_pkg", "missing_node"]):
+        direct = _run_sub(workspace, *argv)
+        assert direct.err.startswith("catkinpy run: error: "), argv
+        assert run(["run", *argv]) == direct.code  # typer's path, in this process
+        assert capsys.readouterr().err == direct.err
 
 
 def test_program_that_cannot_be_executed(workspace: Path) -> None:

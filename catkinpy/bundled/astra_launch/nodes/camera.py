@@ -33,7 +33,6 @@ from dataclasses import replace
 from typing import Any
 
 from rclpy.node import Node
-from sensor_msgs.msg import Image
 
 from catkinpy.bundled.camera_frames import CameraConfig, FrameError, FrameSource
 
@@ -56,6 +55,12 @@ DEFAULTS: dict[str, Any] = {
 class Camera(Node):
     def __init__(self) -> None:
         super().__init__("camera")
+        # Imported once the node exists: sensor_msgs loads numpy (~50 ms),
+        # and the DDS participant made just now is discovered meanwhile.
+        # `catkinpy run astra_launch camera` is then visible ~50 ms sooner
+        # (benchmarks/bench_waits.py); camera_frames defers numpy likewise.
+        from sensor_msgs.msg import Image
+
         def declare(name: str, description: str) -> Any:
             return node_support.declare(self, name, DEFAULTS[name], description)
 
@@ -74,7 +79,7 @@ class Camera(Node):
         self.source = make_source(config)
         self.count = 0
         self.problems = node_support.OnceLog(self)
-        self.message = Image()
+        self.message: Image = Image()
         self.publisher = self.create_publisher(Image, "~/rgb/image_raw", QUEUE_DEPTH)
         # Frames come from a thread of their own that sleeps between them: the
         # executor waking for a timer costs more (6.5% of a core at 30 Hz
