@@ -55,10 +55,11 @@ DEFAULTS: dict[str, Any] = {
 class Camera(Node):
     def __init__(self) -> None:
         super().__init__("camera")
-        # Imported once the node exists: sensor_msgs loads numpy (~50 ms),
-        # and the DDS participant made just now is discovered meanwhile.
-        # `catkinpy run astra_launch camera` is then visible ~50 ms sooner
-        # (benchmarks/bench_waits.py); camera_frames defers numpy likewise.
+        # Imported once the node exists: sensor_msgs loads numpy (~50 ms)
+        # while the DDS participant made just now is being discovered
+        # (camera_frames defers numpy likewise). Measured with one other
+        # participant in the graph: `catkinpy run astra_launch camera`
+        # visible in 0.34 s instead of 0.44 s (docs/notes/run-to-graph.md).
         from sensor_msgs.msg import Image
 
         def declare(name: str, description: str) -> Any:
