@@ -148,6 +148,9 @@ def _one_run(
 
 
 def run() -> list[Result]:
+    from catkinpy.ros.daemon.address import daemon_address
+    from catkinpy.ros.daemon.client import stop_daemon
+
     repeat = repeat_count(20)
     with tempfile.TemporaryDirectory(prefix="bench_launch_") as tmp:
         home = Path(tmp)
@@ -168,6 +171,8 @@ def run() -> list[Result]:
             runs = [_one_run(ws, env, probe, home / f"launch{i}.log") for i in range(repeat)]
         finally:
             probe.close()
+            # The daemon the launches started would hold the domain for the next module.
+            stop_daemon(daemon_address(env))
     ups, downs = [u for u, _, _ in runs], [d for _, d, _ in runs]
     unclean = [why for _, _, why in runs if why is not None]
     stops = f"; {len(unclean)} of {repeat} not clean ({', '.join(unclean)})" if unclean else ""

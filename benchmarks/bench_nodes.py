@@ -176,10 +176,16 @@ def measure_pipeline(seconds: float, with_node: bool = True) -> dict[str, float]
 def measure_run_to_graph(repeat: int) -> dict[str, list[float]]:
     env = node_environment({**os.environ, "ROS_DOMAIN_ID": BENCH_DOMAIN,
                             "ROS_AUTOMATIC_DISCOVERY_RANGE": "LOCALHOST"})
-    out = subprocess.run(
-        [sys.executable, ROLES, "run_to_graph", str(repeat)],
-        env=env, capture_output=True, text=True, timeout=60 + 30 * repeat, check=True,
-    )
+    from catkinpy.ros.daemon.address import daemon_address
+    from catkinpy.ros.daemon.client import stop_daemon
+
+    try:
+        out = subprocess.run(
+            [sys.executable, ROLES, "run_to_graph", str(repeat)],
+            env=env, capture_output=True, text=True, timeout=60 + 30 * repeat, check=True,
+        )
+    finally:  # `catkinpy run` started the domain's daemon: it would hold the domain
+        stop_daemon(daemon_address(env))
     figures: dict[str, list[float]] = json.loads(out.stdout.strip().splitlines()[-1])
     return figures
 
