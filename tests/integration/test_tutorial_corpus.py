@@ -193,6 +193,9 @@ CASES: dict[str, Case] = {
             (SAVED_IMAGES + "N\", but your node answers no request (it is stuck)", DEADLOCK % 28),
         ), first_only=True, alternatives=((BRIGHTNESS_STUCK, DEADLOCK % 28),),
     ),
+    # rclpy declares use_sim_time and start_type_description_service on every
+    # node: neither is the learner's ("declares only start_type_description_service").
+    "7 no parameter declared at all": Case("no_parameter", "05", (NOT_DECLARED,), first_only=True),
     "7 get_parameter without declare_parameter, in the callback": Case(
         "undeclared_param_in_callback", "05", ((UNDECLARED[0] % 14, UNDECLARED[1] % "self"),),
         first_only=True, alternatives=(NOT_DECLARED,),

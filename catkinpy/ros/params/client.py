@@ -15,6 +15,7 @@ from typing import Any
 from catkinpy.errors import RosError
 from catkinpy.ros.graph.live import Graph, Snapshot
 from catkinpy.ros.params.names import (
+    RCLPY_OWN,
     ParamTarget,
     global_param,
     matches_prefix,
@@ -44,9 +45,8 @@ def param_server_node() -> str:
     return NODE_FQN
 
 
-# Parameters every rclpy node declares for itself: on the parameter server
-# they are not the launch's global parameters, so listings leave them out.
-SERVER_OWN = frozenset({"use_sim_time", "start_type_description_service"})
+# RCLPY_OWN (names.py): on the parameter server they are not the launch's
+# global parameters, so listings leave them out.
 
 
 class ParamClient:
@@ -171,7 +171,7 @@ class ParamClient:
     def _owned(self, node: str) -> list[str] | None:
         names = self.names_of([node]).get(node)
         if names is not None and node == self.server:
-            names = [n for n in names if n not in SERVER_OWN]
+            names = [n for n in names if n not in RCLPY_OWN]
         return names
 
     def all_names(self) -> list[str]:
@@ -180,7 +180,7 @@ class ParamClient:
         names: list[str] = []
         for node, params in self.names_of(owners).items():
             base = "/" if node == self.server else node
-            own = [p for p in params if base != "/" or p not in SERVER_OWN]
+            own = [p for p in params if base != "/" or p not in RCLPY_OWN]
             names += [ros1_param_name(base, p) for p in own]
         return sorted(names)
 
@@ -235,7 +235,7 @@ class ParamClient:
         nodes = nodes_under(full, self.nodes)
         owners = nodes + ([self.server] if self.server and full == "/" else [])
         names = {
-            n: [p for p in params if n != self.server or p not in SERVER_OWN]
+            n: [p for p in params if n != self.server or p not in RCLPY_OWN]
             for n, params in self.names_of(owners).items()
         }
         values = self.values_of(names)

@@ -14,6 +14,10 @@ from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from typing import Any
 
+# Parameters every rclpy (Jazzy) node declares for itself, whatever its code
+# does: not the node's own, nor the launch's global ones.
+RCLPY_OWN = frozenset({"use_sim_time", "start_type_description_service"})
+
 # The ROS 2 parameter-file level that holds a node's parameters.
 ROS2_PARAMS_KEY = "ros__parameters"
 

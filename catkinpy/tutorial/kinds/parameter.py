@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
+from catkinpy.ros.params.names import RCLPY_OWN
 from catkinpy.tutorial.check_support import (
     TOPIC_TIMEOUT,
     failed_or_stopped,
@@ -32,7 +33,7 @@ def evaluate(check: Check, ctx: RunContext) -> CheckResult:
         # would send the learner the wrong way.
         if (stuck := stuck_result(check, ctx)) is not None:
             return stuck
-        others = [n for n in answer.get("names", []) if n not in ("use_sim_time",)]
+        others = [n for n in answer.get("names", []) if n not in RCLPY_OWN]
         seen = "it declares " + (f"only {', '.join(others)}" if others else "none of its own")
         hint = (
             f'declare it once, where the node starts: self.declare_parameter("{name}", '
