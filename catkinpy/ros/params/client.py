@@ -45,10 +45,6 @@ def param_server_node() -> str:
     return NODE_FQN
 
 
-# RCLPY_OWN (names.py): on the parameter server they are not the launch's
-# global parameters, so listings leave them out.
-
-
 class ParamClient:
     """Parameter services of the graph's nodes, for one command."""
 

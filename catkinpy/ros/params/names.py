@@ -15,7 +15,8 @@ from dataclasses import dataclass
 from typing import Any
 
 # Parameters every rclpy (Jazzy) node declares for itself, whatever its code
-# does: not the node's own, nor the launch's global ones.
+# does: not the node's own (tutorial checks), and on the launch's parameter
+# server not global parameters (listings leave them out).
 RCLPY_OWN = frozenset({"use_sim_time", "start_type_description_service"})
 
 # The ROS 2 parameter-file level that holds a node's parameters.
