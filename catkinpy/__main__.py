@@ -7,15 +7,10 @@ from typing import NoReturn
 
 def main() -> NoReturn:
     from catkinpy.cli.output_files import track_stdout
-    from catkinpy.cli.run_direct import run_without_typer
+    from catkinpy.cli.run_direct import run_argv
 
     track_stdout()
-    code = run_without_typer(sys.argv[1:])  # `run PKG EXE ...`: the node, at once
-    if code is None:
-        from catkinpy.cli.app import run
-
-        code = run(sys.argv[1:])
-    exit_process(code)
+    exit_process(run_argv(sys.argv[1:]))  # `run PKG EXE ...`: the node, without typer
 
 
 def exit_process(code: int) -> NoReturn:

@@ -65,14 +65,9 @@ def main() -> NoReturn:
         print(f"catkinpy: error: {program!r} is not one of catkinpy's programs", file=sys.stderr)
         print(f"hint: run one of: {names}", file=sys.stderr)
         exit_process(2)
-    from catkinpy.cli.run_direct import run_without_typer
+    from catkinpy.cli.run_direct import run_argv
 
-    code = run_without_typer(argv)  # `rosrun PKG EXE ...`: the node, at once
-    if code is None:
-        from catkinpy.cli.app import run
-
-        code = run(argv)
-    exit_process(code)
+    exit_process(run_argv(argv))  # `rosrun PKG EXE ...`: the node, without typer
 
 
 def scripts_dir() -> Path:

@@ -83,3 +83,14 @@ def run_without_typer(argv: Sequence[str]) -> int | None:
     except Exception:  # noqa: BLE001 - a bug of catkinpy's: typer's path reports it as such
         return None
     raise AssertionError("run_node returned without exec")  # pragma: no cover
+
+
+def run_argv(argv: Sequence[str]) -> int:
+    """The CLI on `argv` for the entry points: a plain `run` without typer,
+    anything else through typer (app.run); the exit code."""
+    code = run_without_typer(argv)
+    if code is None:
+        from catkinpy.cli.app import run
+
+        code = run(argv)
+    return code

@@ -32,9 +32,9 @@ if TYPE_CHECKING:  # loaded with the first session: `tutorial next` with nothing
     from catkinpy.tutorial.session import Session, Started
     from catkinpy.tutorial.steps import Step
 
+Run = tuple[tuple[str, ...], tuple[str, ...]]  # (package, executable), ROS 1 arguments
 # A run of the learner's node: (package, executable), its ROS 1 arguments, and
 # whether it is hidden (a run whose output is what counts, under a name of its own).
-Run = tuple[tuple[str, ...], tuple[str, ...]]  # (package, executable), ROS 1 arguments
 RunKey = tuple[tuple[str, ...], tuple[str, ...], bool]
 HIDDEN_RUN = "_catkinpy_check_run_"  # a leading _ keeps a node out of the probe's listings
 
