@@ -49,7 +49,9 @@ def test_a_node_restarted_under_its_name_answers_afresh(
     graph.wait_for_node("/talker", timeout=20)
     _start_daemon(ros_env)
     assert _served_get(ros_env, "/talker/rate") == "10.0\n"
-    assert _daemon_clients(graph, "/talker/get_parameters"), "the daemon kept no client"
+    # The probe learns of the daemon's client by discovery, after the call.
+    graph.wait_for_condition(lambda: _daemon_clients(graph, "/talker/get_parameters"), 5,
+                             "the daemon to keep its client")  # fmt: skip
     if stop == "kill":  # its endpoints stay known until its lease ends
         talker.signal(signal.SIGKILL)
         talker.wait()
@@ -69,7 +71,8 @@ def test_a_service_that_went_away_fails_as_before(
     graph.wait_for_condition(lambda: "/server/save" in graph.services(), 20, "/server/save")
     _start_daemon(ros_env)
     assert both_ways(ros_env, "service", "call", "/server/save").code == 0
-    assert _daemon_clients(graph, "/server/save"), "the daemon kept no client"
+    graph.wait_for_condition(lambda: _daemon_clients(graph, "/server/save"), 5,
+                             "the daemon to keep its client")  # fmt: skip
     server.stop()
     # Nothing of the daemon's keeps the service listed, here or in another process.
     graph.wait_for_condition(lambda: not _daemon_clients(graph, "/server/save"), 5,

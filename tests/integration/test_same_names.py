@@ -69,6 +69,9 @@ def test_a_second_launch_of_one_file_is_told_and_seen(
         "names\n"
     ) in second.output()
     wait_for(lambda: _node_count(ros_env, "/camera") == 2, 30, what="two /camera")
+    # Two nodes of one name are two names: the view is complete, so commands
+    # answer at once (counted as one, each waited out its deadline, 4-8 s).
+    wait_for(_daemon_view_complete, 10, what="the daemon's view to be complete")
 
     for no_daemon in ([], ["--no-daemon"]):
         listed = catkinpy(ros_env, "node", "list", *no_daemon)
@@ -102,6 +105,15 @@ def test_a_second_launch_of_one_file_is_told_and_seen(
     third = procs.start([*CATKINPY, "launch", str(launch)])
     third.wait_output(r"process\[camera-1\]: started with pid", timeout=30)
     assert "already run" not in third.output()
+
+
+def _daemon_view_complete() -> bool:
+    from catkinpy.ros.daemon import client
+    from catkinpy.ros.daemon.address import daemon_address
+    from catkinpy.ros.graph.dump import GraphDump
+
+    dump = GraphDump.from_json(client.graph_reply(daemon_address(), start=False))
+    return dump.complete and dump.snapshot.nodes.count("/camera") == 2
 
 
 def _kill(pid: int) -> None:

@@ -293,7 +293,10 @@ class Graph:
             # lease ends. Those whose process is gone are not waited for.
             self.ended = self._ended_participants(writers)
             writers -= self.ended
-        names = len(set(self._node_names()) - self.ghosts.last)
+        # Counted with repeats: two nodes of one name (two launches of a file)
+        # are two participants' names, and a set made them one name short for
+        # good, so every view waited out its deadline and grace (4 s).
+        names = sum(1 for fqn in self._node_names() if fqn not in self.ghosts.last)
         readers = {_prefix(i) for i in self._discovery_endpoints(publishers=False)}
         # Not node_prefixes(): it keys every endpoint whose names have not
         # arrived under one placeholder name, so such a participant looked named.
