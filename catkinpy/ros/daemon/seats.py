@@ -185,7 +185,8 @@ class SessionGraph(Graph):
         return super().wait_until(checked, timeout)
 
     def settle(self, quiet: float | None = None, minimum: float | None = None,
-               deadline: float | None = None, asked: float | None = None) -> Snapshot:
+               deadline: float | None = None, asked: float | None = None,
+               until: Callable[[], object] | None = None) -> Snapshot:
         """The daemon's graph at once when it is complete and what the
         daemon last saw settle; else settled as a CLI would (counted from
         now, not from when the daemon joined)."""
@@ -196,7 +197,8 @@ class SessionGraph(Graph):
         options = {key: value for key, value in
                    (("quiet", quiet), ("minimum", minimum), ("deadline", deadline))
                    if value is not None}  # fmt: skip
-        settled = super().settle(**options, asked=time.monotonic() if asked is None else asked)
+        settled = super().settle(**options, asked=time.monotonic() if asked is None else asked,
+                                 until=until)
         self.memo.last_key = settled.key()
         return settled
 

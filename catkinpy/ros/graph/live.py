@@ -246,10 +246,12 @@ class Graph:
         minimum: float = SETTLE_MIN,
         deadline: float = SETTLE_DEADLINE,
         asked: float | None = None,
+        until: Callable[[], object] | None = None,
     ) -> Snapshot:
         """The graph once it stopped changing for `quiet` seconds (and at least
         `minimum` seconds after joining), or as it is `deadline` seconds after
-        `asked` (a monotonic time; default: when this process joined)."""
+        `asked` (a monotonic time; default: when this process joined); at
+        once when `until()` holds (what a command waits for has shown up)."""
         if minimum == SETTLE_MIN and localhost_only() and self.domain_id is not None:
             # The port count covers the whole graph: no need to wait for late announcements.
             minimum = 0.0
@@ -262,6 +264,8 @@ class Graph:
         current = self.snapshot()
         changed = time.monotonic()
         while True:
+            if until is not None and until():
+                return self.snapshot()
             # Completeness first, then the snapshot it vouches for: the other
             # order can answer with a view older than the counts.
             complete = self.names_complete()

@@ -158,13 +158,16 @@ class GraphView:
         raise not_found("service", service, self.snapshot().services, listing, private)
 
 
-def view_of(graph: Graph, close: bool = False) -> GraphView:
+def view_of(graph: Graph, close: bool = False, settled: Snapshot | None = None) -> GraphView:
     """A view of `graph`, this process's own look at the graph (closing the
-    view closes the graph when `close`)."""
+    view closes the graph when `close`); its first look is `settled` when
+    the caller has just settled the graph."""
     from catkinpy.ros.graph.dump import dump_graph
 
+    first = [settled] if settled is not None else []
+
     def fetch() -> GraphDump:
-        return dump_graph(graph, graph.settle())
+        return dump_graph(graph, first.pop() if first else graph.settle())
 
     return GraphView(fetch, graph.close if close else lambda: None)
 

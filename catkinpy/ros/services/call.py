@@ -7,7 +7,7 @@ from collections.abc import Callable
 from typing import Any
 
 from catkinpy.errors import RosError
-from catkinpy.ros.graph.live import SETTLE_DEADLINE, Graph, resolve_name
+from catkinpy.ros.graph.live import Graph, resolve_name
 from catkinpy.ros.messages.catalog import service_class
 from catkinpy.ros.messages.convert import fill_message
 
@@ -55,20 +55,21 @@ def call(
 
 def _service_type(graph: Graph, name: str) -> tuple[str, str]:
     """(service, ROS 2 type) as soon as discovery shows the service: a call
-    needs its server, not the whole graph settled (~0.5 s less). Only when it
-    does not show up does the graph settle, for the unknown-name error."""
+    needs its server, not the whole graph settled (~0.5 s less). When the
+    settled graph has no such service, the unknown-name error comes then,
+    not after the settling deadline."""
     service = resolve_name(name)
 
     def known() -> list[str] | None:
         return dict(graph.node.get_service_names_and_types()).get(service)
 
-    if graph.wait_until(known, max(0.0, SETTLE_DEADLINE - graph.age())):
-        types = known()
-        if types:
-            return service, types[0]
+    settled = graph.settle(until=known)
+    types = known()
+    if types:
+        return service, types[0]
     from catkinpy.ros.graph.view import view_of
 
-    return view_of(graph).find_service(name)
+    return view_of(graph, settled=settled).find_service(name)
 
 
 def call_service(

@@ -3,11 +3,12 @@
 
 from __future__ import annotations
 
+import time
 from collections.abc import Callable, Mapping, Sequence
 from typing import Any
 
 from catkinpy.errors import RosError
-from catkinpy.ros.graph.dump import GraphDump
+from catkinpy.ros.graph.dump import GraphDump, dump_graph
 from catkinpy.ros.graph.live import (
     SETTLE_DEADLINE,
     Graph,
@@ -54,9 +55,17 @@ def wait_or_warn(
     (SETTLE_DEADLINE)."""
     if ready():
         return True
+    asked = time.monotonic()
+    wait = min(timeout or SETTLE_DEADLINE, SETTLE_DEADLINE)
     known = own_knowledge(graph) if graph.in_daemon else daemon_graph()
-    if known is None or not known.complete or (shown or published_in(topic))(known):
-        if graph.wait_until(ready, min(timeout or SETTLE_DEADLINE, SETTLE_DEADLINE)):
+    if known is None:
+        # No complete view to ask: this process's own look, settled (or
+        # until `ready`), tells as soon as the graph is known, not at `wait`.
+        known = dump_graph(graph, graph.settle(deadline=wait, asked=asked, until=ready))
+        if ready():
+            return True
+    if not known.complete or (shown or published_in(topic))(known):
+        if graph.wait_until(ready, max(0.0, asked + wait - time.monotonic())):
             return True
         snapshot = graph.snapshot()
         hint = unpublished_hint(topic, snapshot.topics, snapshot.nodes, graph.topic_endpoints)
@@ -75,8 +84,6 @@ def wait_or_warn(
 def own_knowledge(graph: Graph) -> GraphDump | None:
     """What a graph that has been in the graph all along (the daemon's)
     knows at once: its settled graph, when discovery is complete."""
-    from catkinpy.ros.graph.dump import dump_graph
-
     dump = dump_graph(graph, graph.settle())
     return dump if dump.complete else None
 
