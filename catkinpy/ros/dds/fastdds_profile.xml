@@ -35,6 +35,13 @@
   message formats are Fast DDS's defaults, so plain ROS 2 nodes and these
   discover each other and exchange topics, services and parameters
   (docs/multi-machine.md); segment size, buffers and the log stay local.
+  Under ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST rmw_fastrtps adds its own
+  SHM and UDPv4 transports to these two (discovery then runs on UDPv4 only,
+  to 127.0.0.1's 32 participant ports) and each datagram goes out twice.
+  A LOCALHOST profile without the UDPv4 descriptor was measured: 8 idle
+  nodes used the same CPU (19-23 ticks in 10 s either way) and a new
+  node was seen no sooner beyond the noise (medians 0.43-0.50 s against
+  0.49 s), so one profile serves both ranges.
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <!--
