@@ -51,8 +51,8 @@ def wait_or_warn(
     False when it never was. Unless it is at once, warn as rostopic does,
     with a hint when the graph has no such topic: as soon as the graph
     daemon (in the graph all along) does not show it (`shown`, default: a
-    publisher of `topic`), else after this process's own first look
-    (SETTLE_DEADLINE)."""
+    publisher of `topic`), else once this process's own look has settled
+    without it (within SETTLE_DEADLINE)."""
     if ready():
         return True
     asked = time.monotonic()
