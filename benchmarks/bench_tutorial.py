@@ -137,7 +137,8 @@ def row(name: str, times: Sequence[float], limit: float) -> Result:
 
 
 def run() -> list[Result]:
-    repeat = repeat_count(5)
+    # 20 tries a row, as issue 13 asks of every wait (about 8 minutes in all).
+    repeat = repeat_count(20)
     with tempfile.TemporaryDirectory(prefix="bench_tutorial_") as tmp:
         scenes = Scenes(Path(tmp), user_environment())
         rows = scenarios(scenes)
