@@ -162,7 +162,7 @@ def stuck_hint(ctx: RunContext) -> str | None:
         return ctx.findings["stuck"]
     if ctx.node.exited() is not None:
         return None
-    answer = ctx.ask("ping", node=ctx.node_name, timeout=PING_TIMEOUT)
+    answer = ctx.ask("ping", node=ctx.graph_name or ctx.node_name, timeout=PING_TIMEOUT)
     if answer.get("ok"):
         return None
     lines = blocking_calls(ctx.source)
@@ -198,6 +198,45 @@ def stuck_result(
         return None
     expects = expects or check.spec.expects(check, ctx.node_name)
     return CheckResult(False, f"{expects}, but your node answers no request (it is stuck)", stuck)
+
+
+# The tutorial's node saves every 100 frames (frames_passed > 100): one that
+# blocks on its first save prints a line for each of its first 101 frames and
+# no more. A node printing for every frame goes past this many lines.
+LIVE_LINES = 101 + PERIOD_SLACK
+STALL_GAP = 0.5  # s without a new line (100 frames of the check's camera): ask whether it answers
+
+
+def stopped_printing(
+    check: Check, ctx: RunContext, pattern: str, expects: str
+) -> CheckResult | None:
+    """The ✗ of a node whose lines matching `pattern` stop before LIVE_LINES
+    because it is stuck or ended (a node whose wrong part comes with its first
+    save, e.g. a blocking call, prints right until then); None when they go
+    on, or when it prints less often and answers (PRINT_TIMEOUT at most).
+    Nothing to wait for when the run has printed that many already, or when
+    the node creates no service client (its saves are what may block)."""
+    from catkinpy.tutorial.diagnosis import may_call_services
+
+    if not may_call_services(ctx.source):
+        return None
+    regex = re.compile(pattern, re.MULTILINE)
+    deadline = time.monotonic() + PRINT_TIMEOUT
+    lines, since = -1, 0.0
+    while (count := len(regex.findall(ctx.node.output()))) < LIVE_LINES:
+        now = time.monotonic()
+        if count != lines:
+            lines, since = count, now
+        elif now - since >= STALL_GAP:
+            if node_stopped(ctx) is not None:
+                return failed_or_stopped(check, ctx, "", None, expects=expects)
+            if (stuck := stuck_result(check, ctx, expects)) is not None:
+                return stuck
+            since = time.monotonic()  # it answers: it prints less often than the camera sends
+        if now >= deadline:
+            return None
+        time.sleep(0.02)
+    return None
 
 
 def own_names(names: list[str]) -> list[str]:

@@ -50,6 +50,7 @@ class NodeRun:
     found: dict[str, Any] | None = None
     appeared: float = 0.0
     kept: bool = False  # it ran for an earlier step's checks
+    graph_name: str | None = None  # a hidden run's own name (a ping reaches it there)
 
 
 def run_groups(checks: Sequence[tuple[int, Check]]) -> list[tuple[Run, list[tuple[int, Check]]]]:
@@ -162,14 +163,14 @@ class Checker:
         # A hidden run saves nowhere: in a step's own session no image_saver
         # runs for it, and the saves counted are the default run's.
         self._hidden += hidden
-        extra = (
-            (f"__name:={HIDDEN_RUN}{self._hidden}", f"{SAVE_SERVICE}:=/{HIDDEN_RUN}/save")
-            if hidden else ()
-        )  # fmt: skip
+        name = f"{HIDDEN_RUN}{self._hidden}" if hidden else None
+        extra = (f"__name:={name}", f"{SAVE_SERVICE}:=/{HIDDEN_RUN}/save") if name else ()
         running = {started.label for started in session.started if started.exited() is None}
         saves_from = session.saves_logged()
         started = session.start_node(package, executable, (*args, *extra))
-        run = NodeRun(started, "image_saver" in running, saves_from)
+        run = NodeRun(
+            started, "image_saver" in running, saves_from, graph_name=f"/{name}" if name else None
+        )
         self._runs[key] = run
         return run
 

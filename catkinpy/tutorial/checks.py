@@ -77,7 +77,7 @@ def _run_group(
     ctx = RunContext(
         session, node, node_name, bool(found.get("ok")), found.get("nodes", []), source,
         appeared=run.appeared, findings=session.findings,
-        saves_logged_from=run.saves_from if run.kept else None,
+        saves_logged_from=run.saves_from if run.kept else None, graph_name=run.graph_name,
     )  # fmt: skip
     told_stop = False  # a result of this run already says why the node stopped
     for index, check in group:

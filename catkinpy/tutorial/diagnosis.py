@@ -170,16 +170,28 @@ def _never_main_test(test: ast.expr) -> bool:
     return isinstance(other, ast.Constant) and other.value != "__main__"
 
 
-def blocking_calls(source: Path | None) -> list[int]:
-    """The lines of `source` that call `<client>.call(...)` (not call_async)."""
+def _method_calls(source: Path | None, method: str) -> list[int] | None:
+    """The lines of `source` that call `<something>.<method>(...)`; None
+    when it cannot be read or parsed."""
     if source is None:
-        return []
+        return None
     try:
         tree = ast.parse(source.read_text(encoding="utf-8"))
     except (OSError, SyntaxError, UnicodeDecodeError):
-        return []
+        return None
     return sorted(
         node.lineno for node in ast.walk(tree)
         if isinstance(node, ast.Call) and isinstance(node.func, ast.Attribute)
-        and node.func.attr == "call"
+        and node.func.attr == method
     )  # fmt: skip
+
+
+def blocking_calls(source: Path | None) -> list[int]:
+    """The lines of `source` that call `<client>.call(...)` (not call_async)."""
+    return _method_calls(source, "call") or []
+
+
+def may_call_services(source: Path | None) -> bool:
+    """Whether the node in `source` creates a service client (`create_client`),
+    or its file cannot be read: only then can it block when it saves."""
+    return _method_calls(source, "create_client") != []

@@ -104,6 +104,9 @@ class RunContext:
     # appeared then, and its saves are the lines of image_saver's saves log
     # from this one on. None: a run of this step.
     saves_logged_from: int | None = None
+    # The run's own name in the graph when it is not node_name (a hidden run,
+    # checker.py, whose output is what counts): where a ping reaches it.
+    graph_name: str | None = None
 
     def ask(self, op: str, **request: Any) -> dict[str, Any]:
         """A probe request about this run: its waiting ends with the node's process."""

@@ -59,6 +59,9 @@ BRIGHTNESS_TOPIC = (
 )
 BRIGHTNESS_STUCK = BRIGHTNESS_TOPIC + "your node answers no request (it is stuck)"
 PRINTS = 'run with _print_brightness:=true, the node should print "Brightness: '
+PRINTS_STUCK = (
+    PRINTS + '123" (the camera\'s brightness), but your node answers no request (it is stuck)'
+)
 SUBSCRIBES = (
     "/example_node should subscribe to /camera/rgb/image_raw (sensor_msgs/msg/Image), but "
 )
@@ -116,7 +119,9 @@ CASES: dict[str, Case] = {
     ),
     # Checked at step 5: stuck before the parameter check (0.5 s after its first
     # frame at 200 Hz), or after it and then when the parameter is set; said
-    # so, not "declares none of its own" or "declare the parameter first".
+    # so, not "declares none of its own" or "declare the parameter first". When
+    # the camera found the node late, stuck only once those checks passed: then
+    # the run with _print_brightness:=true stops printing after 101 lines.
     "1 blocking client.call in the image callback, at step 5": Case(
         "blocking_call_in_callback", "05", ((
             "/example_node should declare the parameter print_brightness, but your node "
@@ -125,7 +130,12 @@ CASES: dict[str, Case] = {
             "after catkinpy param set /example_node/print_brightness true the node should "
             'print "Brightness: N", but your node answers no request (it is stuck)',
             DEADLOCK % 28,
-        ),),
+        ), (PRINTS_STUCK, DEADLOCK % 28)),
+    ),
+    # Counting and saving only while it prints: the run without parameters
+    # never saves, the run with _print_brightness:=true is stuck at its first.
+    "1 the save indented under the print, at step 5": Case(
+        "save_in_print_branch", "05", ((PRINTS_STUCK, DEADLOCK % 26),),
     ),
     "2 a save on every frame": Case(
         "save_every_frame", "07", ((
@@ -370,3 +380,12 @@ def test_a_right_node_passes(
     if style == "functions_spin_once" and step_id == "05_param":
         # it reads print_brightness once, as the C++ tutorial does: a tip, no failure
         assert [r.tip is not None for r in results].count(True) == 1, report(results)
+
+
+def test_a_node_that_prints_less_often_passes(
+    corpus_workspace: Path, ros_env: dict[str, str]
+) -> None:
+    """Its lines stop for a second at a time, and it has a client: asked
+    whether it is stuck (check_support.stopped_printing), it answers."""
+    results = _check(corpus_workspace, CORPUS / "right" / "prints_once_a_second.py", "04", ros_env)
+    assert all(result.ok for result in results), report(results)

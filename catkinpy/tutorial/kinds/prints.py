@@ -1,7 +1,12 @@
 """`prints: {pattern, equals}`: the node prints a line matching PATTERN, its
 first group equal to EQUALS when given. With `equals: camera_brightness`
 the camera's frames (pattern noise) average that brightness while no byte
-has it, so a node printing one byte, or a constant, is told apart."""
+has it, so a node printing one byte, or a constant, is told apart.
+
+A node that creates a service client must also go on printing past its first
+save (check_support.stopped_printing): a run whose lines stop there because a
+blocking call() holds it fails, whichever step checks it (`tutorial next`
+checks a step-8 node at steps 4-6)."""
 
 from __future__ import annotations
 
@@ -9,6 +14,7 @@ from collections.abc import Mapping
 from typing import TYPE_CHECKING, Any
 
 from catkinpy.tutorial.check_support import (
+    LIVE_LINES,
     NO_MESSAGES_FROM,
     PRINT_TIMEOUT,
     byte_values,
@@ -18,6 +24,7 @@ from catkinpy.tutorial.check_support import (
     not_checked,
     passed,
     readable,
+    stopped_printing,
     validate_equals,
 )
 from catkinpy.tutorial.kind import RunContext, RuntimeKind, package_files
@@ -69,6 +76,8 @@ def evaluate(check: Check, ctx: RunContext) -> CheckResult:
                 "sum(image.data) // len(image.data), in the image callback"
             )
         return failed(check, ctx.node_name, seen, hint, expects)
+    if (stopped := stopped_printing(check, ctx, pattern, expects)) is not None:
+        return stopped
     about = ", the camera's brightness" if expected is not None else ""
     return passed(f'{_subject(check)} prints "{match.group(0).strip()}"{about}')
 
@@ -80,13 +89,15 @@ def validate(args: Mapping[str, Any], where: str) -> None:
 KIND = RuntimeKind(
     name="prints",
     doc="`prints: {pattern, equals}`: the node prints a line matching the regular "
-    "expression PATTERN; with EQUALS its first group is that number",
+    "expression PATTERN; with EQUALS its first group is that number. A node that creates a "
+    f"service client goes on printing past its first save ({LIVE_LINES} lines), or answers "
+    "requests while it does not",
     required=("pattern",),
     optional=("equals",),
     validate=validate,
     expects=_expects,
     reads=lambda check: package_files(check.run[0]),
     evaluate=evaluate,
-    probe_ops=(),
+    probe_ops=("ping",),
     output_only=True,
 )
